@@ -1,0 +1,80 @@
+cmake_minimum_required(VERSION 3.25)
+project(m2m_mapd VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(M2M_WERROR "Treat warnings as errors" OFF)
+option(M2M_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(M2M_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nanoflann REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+if(TARGET yaml-cpp::yaml-cpp)
+  set(M2M_YAML yaml-cpp::yaml-cpp)
+else()
+  set(M2M_YAML yaml-cpp)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(M2M_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(M2M_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Git revision, echoed into every results file.
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE M2M_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT M2M_GIT)
+  set(M2M_GIT "unknown")
+endif()
+
+# One concept per file pair; sources are globbed so a new pair needs no CMake edit.
+file(GLOB_RECURSE M2M_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/*.cpp)
+add_library(m2m STATIC ${M2M_LIB_SOURCES})
+target_include_directories(m2m PUBLIC ${CMAKE_SOURCE_DIR}/lib)
+# nanoflann's header warns under g++ 12 -O3; it is a SYSTEM include (DESIGN.md §5).
+get_target_property(NANOFLANN_INC nanoflann::nanoflann INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(m2m SYSTEM PUBLIC ${NANOFLANN_INC})
+target_link_libraries(m2m PUBLIC Eigen3::Eigen ${M2M_YAML} nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(m2m PUBLIC M2M_VERSION="${PROJECT_VERSION}" M2M_GIT="${M2M_GIT}")
+
+file(GLOB M2M_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/experiments/*.cpp)
+add_executable(m2m_cli ${M2M_CLI_SOURCES})
+set_target_properties(m2m_cli PROPERTIES OUTPUT_NAME m2m)
+target_link_libraries(m2m_cli PRIVATE m2m CLI11::CLI11)
+
+# Test data are found through this path, never the working directory.
+get_filename_component(M2M_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
+set(M2M_MAPS_DIR ${M2M_SHARED_DIR}/data/maps CACHE PATH "The authors' warehouse maps (optional)")
+
+enable_testing()
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+file(GLOB M2M_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+add_executable(m2m_tests ${M2M_TEST_SOURCES})
+target_link_libraries(m2m_tests PRIVATE m2m Catch2::Catch2)
+target_compile_definitions(m2m_tests PRIVATE M2M_MAPS_DIR="${M2M_MAPS_DIR}"
+                           M2M_SOURCE_DIR="${CMAKE_SOURCE_DIR}" M2M_CLI="$<TARGET_FILE:m2m_cli>")
+add_dependencies(m2m_tests m2m_cli)
+catch_discover_tests(m2m_tests)
+
+if(M2M_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB M2M_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  add_executable(m2m_bench ${M2M_BENCH_SOURCES})
+  target_link_libraries(m2m_bench PRIVATE m2m benchmark::benchmark benchmark::benchmark_main)
+  target_compile_definitions(m2m_bench PRIVATE M2M_MAPS_DIR="${M2M_MAPS_DIR}")
+endif()

@@ -1,0 +1,42 @@
+#include "grid/grid.hpp"
+
+#include <cstdlib>
+
+namespace m2m {
+
+int Grid::manhattan(Cell a, Cell b) const {
+  return std::abs(row(a) - row(b)) + std::abs(col(a) - col(b));
+}
+
+int Grid::neighbors(Cell c, std::array<Cell, 4>& out) const {
+  int n = 0;
+  const int r = row(c), k = col(c);
+  if (r > 0 && passable(c - width)) out[n++] = c - width;
+  if (k > 0 && passable(c - 1)) out[n++] = c - 1;
+  if (k + 1 < width && passable(c + 1)) out[n++] = c + 1;
+  if (r + 1 < height && passable(c + width)) out[n++] = c + width;
+  return n;
+}
+
+void finalize_grid(Grid& grid) {
+  grid.storage.clear();
+  grid.stations.clear();
+  grid.homes.clear();
+  for (Cell c = 0; c < grid.size(); ++c) {
+    switch (grid.kind(c)) {
+      case CellKind::Storage: grid.storage.push_back(c); break;
+      case CellKind::Station: grid.stations.push_back(c); break;
+      case CellKind::Home: grid.homes.push_back(c); break;
+      default: break;
+    }
+  }
+}
+
+std::vector<std::string> grid_rows(const Grid& grid) {
+  std::vector<std::string> rows(static_cast<std::size_t>(grid.height));
+  for (int r = 0; r < grid.height; ++r)
+    for (int k = 0; k < grid.width; ++k) rows[r] += static_cast<char>(grid.kind(grid.at(r, k)));
+  return rows;
+}
+
+}  // namespace m2m

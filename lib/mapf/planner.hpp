@@ -1,0 +1,57 @@
+#pragma once
+// The path-planner plugin interface and its registry (DESIGN.md §2, §3).
+// A plan gives every robot a path from its start (t = 0, now) to its goal; path[t] is the cell at
+// time t. A robot whose path ends stays at its last cell (goal holding). Paths may have different
+// lengths; `valid_for` says for how many ticks the joint plan is guaranteed collision-free
+// (unbounded for full plans, the window w for windowed PBS).
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "grid/distance_table.hpp"
+#include "grid/grid.hpp"
+#include "util/budget.hpp"
+#include "util/param_reader.hpp"
+#include "util/registry.hpp"
+
+namespace m2m {
+
+using Path = std::vector<Cell>;
+
+struct PlanningProblem {
+  const Grid* grid = nullptr;
+  const DistanceTable* dist = nullptr;
+  std::vector<Cell> starts;  // distinct passable cells
+  std::vector<Cell> goals;   // distinct passable cells
+};
+
+struct PlanResult {
+  bool success = false;
+  std::vector<Path> paths;      // one per robot when success
+  int valid_for = std::numeric_limits<int>::max();
+  std::int64_t nodes = 0;       // high-level nodes expanded
+  std::int64_t low_level_calls = 0;
+  double seconds = 0.0;
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual PlanResult plan(const PlanningProblem& problem, const Budget& budget) = 0;
+  virtual Budget budget() const { return {}; }
+  virtual nlohmann::json params() const = 0;
+  // Windowed planners ask to be called again after this many ticks (0: only when a path is
+  // exhausted or a goal changed).
+  virtual int replan_period() const { return 0; }
+};
+
+using PlannerRegistry = Registry<Planner>;  // Registry<Planner> registry("planner");
+
+void register_builtin_planners(PlannerRegistry& registry);
+
+}  // namespace m2m
