@@ -26,6 +26,11 @@ else()
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# g++ 12 reports false -Wrestrict positives on std::string concatenation at -O2/-O3
+# (GCC bug 105651); they are not in our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(M2M_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -51,10 +56,16 @@ target_include_directories(m2m SYSTEM PUBLIC ${NANOFLANN_INC})
 target_link_libraries(m2m PUBLIC Eigen3::Eigen ${M2M_YAML} nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(m2m PUBLIC M2M_VERSION="${PROJECT_VERSION}" M2M_GIT="${M2M_GIT}")
 
-file(GLOB M2M_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/experiments/*.cpp)
-add_executable(m2m_cli ${M2M_CLI_SOURCES})
+# The experiment runner (config -> sweep -> runs -> results) is a library of its own so that tests
+# link it; the `m2m` command is experiments/main.cpp on top.
+file(GLOB M2M_EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/experiments/*.cpp)
+list(REMOVE_ITEM M2M_EXPERIMENT_SOURCES ${CMAKE_SOURCE_DIR}/experiments/main.cpp)
+add_library(m2m_experiments STATIC ${M2M_EXPERIMENT_SOURCES})
+target_include_directories(m2m_experiments PUBLIC ${CMAKE_SOURCE_DIR}/experiments)
+target_link_libraries(m2m_experiments PUBLIC m2m)
+add_executable(m2m_cli ${CMAKE_SOURCE_DIR}/experiments/main.cpp)
 set_target_properties(m2m_cli PROPERTIES OUTPUT_NAME m2m)
-target_link_libraries(m2m_cli PRIVATE m2m CLI11::CLI11)
+target_link_libraries(m2m_cli PRIVATE m2m_experiments CLI11::CLI11)
 
 # Test data are found through this path, never the working directory.
 get_filename_component(M2M_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
@@ -65,7 +76,7 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 file(GLOB M2M_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
 add_executable(m2m_tests ${M2M_TEST_SOURCES})
-target_link_libraries(m2m_tests PRIVATE m2m Catch2::Catch2)
+target_link_libraries(m2m_tests PRIVATE m2m_experiments Catch2::Catch2)
 target_compile_definitions(m2m_tests PRIVATE M2M_MAPS_DIR="${M2M_MAPS_DIR}"
                            M2M_SOURCE_DIR="${CMAKE_SOURCE_DIR}" M2M_CLI="$<TARGET_FILE:m2m_cli>")
 add_dependencies(m2m_tests m2m_cli)

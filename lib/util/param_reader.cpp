@@ -155,6 +155,11 @@ void ParamReader::read(const std::string& key, Budget& value) {
   echo_[key] = sub.echo();
 }
 
+void ParamReader::accept(const std::string& key, nlohmann::json echo_value) {
+  known_.insert(key);
+  echo_[key] = std::move(echo_value);
+}
+
 void ParamReader::finish() {
   if (!node_.IsMap()) return;
   std::vector<std::string> known(known_.begin(), known_.end());

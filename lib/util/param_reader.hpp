@@ -27,6 +27,8 @@ class ParamReader {
   void read(const std::string& key, std::string& value, const std::vector<std::string>& allowed);
   // {iterations: N, time_limit_s: S}; either may be omitted.
   void read(const std::string& key, Budget& value);
+  // Declares `key` known (read by the caller through child()) and records its echo.
+  void accept(const std::string& key, nlohmann::json echo_value);
   // Fails on every key not read. Call once, after the last read.
   void finish();
 

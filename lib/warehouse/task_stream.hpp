@@ -6,8 +6,8 @@
 //   p_in = clip(0.5 + k * (pct0 - pct), 0.15, 0.85),  k = 1.0 if pct0 <= 50 else 0.05,
 // and each new task is inbound with probability p_in. The SKU is uniform over the SKUs that can
 // serve the type: any SKU for inbound (which also needs an empty, unreserved station to put the
-// item on and an empty storage cell to exist), an SKU with more stored items than open outbound
-// tasks for outbound. If the drawn type cannot be served the other type is tried; if neither
+// item on, and more empty storage cells than inbound tasks waiting to be stored), an SKU with more
+// stored items than outbound tasks waiting for one for outbound. If the drawn type cannot be served the other type is tried; if neither
 // can, release stops for this tick.
 #include <cstdint>
 #include <vector>
@@ -27,16 +27,24 @@ struct TaskStreamParams {
 // Fills ceil(density * #storage) storage cells chosen uniformly with uniform SKUs.
 void fill_initial_inventory(Inventory& inventory, double density, Rng& rng);
 
+// Open tasks as the release rule needs them. `outbound_waiting[k]` counts outbound tasks of SKU k
+// whose item is still in storage (not yet picked); `inbound_waiting` counts inbound tasks not yet
+// stored; `total` every task released and not completed.
+struct OpenTasks {
+  int total = 0;
+  int inbound_waiting = 0;
+  std::vector<int> outbound_waiting;  // per SKU
+  explicit OpenTasks(int skus = 0) : outbound_waiting(static_cast<std::size_t>(skus), 0) {}
+};
+
 class TaskStream {
  public:
   // `initial_fill_pct` is pct0 of the feedback rule.
   TaskStream(const TaskStreamParams& params, double initial_fill_pct);
 
-  // Releases this tick's tasks. `open_outbound` counts the open outbound tasks per SKU and
-  // `open_total` all open tasks; both are updated for the tasks released. Inbound items are put
-  // on their station and the station is reserved for the task.
-  std::vector<Task> release(std::int64_t tick, Inventory& inventory, int& open_total,
-                            std::vector<int>& open_outbound, Rng& rng);
+  // Releases this tick's tasks and counts them into `open`. Inbound items are put on their
+  // station and the station is reserved for the task.
+  std::vector<Task> release(std::int64_t tick, Inventory& inventory, OpenTasks& open, Rng& rng);
 
   double inbound_probability(double fill_pct) const;
   const TaskStreamParams& params() const { return params_; }

@@ -1,0 +1,62 @@
+#pragma once
+// The YAML experiment config of DESIGN.md §4, parsed into typed values with the paper's defaults,
+// and its expansion into runs (the cartesian product of the sweep lists, seeds innermost).
+// Unknown keys, wrong types and out-of-range values are InputErrors that name the file, the line
+// and the key path, and say what was expected.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "alloc/allocator.hpp"
+#include "mapf/planner.hpp"
+#include "warehouse/task_stream.hpp"
+
+namespace m2m {
+
+struct ExperimentConfig {
+  std::string file;
+  std::string name;
+  std::string output;  // results path ("" = none given)
+  std::vector<std::uint64_t> seeds;
+  std::int64_t ticks = 28800;
+  std::vector<std::string> maps{"restricted"};
+  std::vector<double> densities{0.3};
+  std::vector<int> agents{40};
+  std::vector<std::string> methods{"m2m"};
+  std::string planner = "pbs";
+  YAML::Node planner_params;                        // the `planner_params:` mapping, if any
+  std::map<std::string, YAML::Node> method_params;  // `methods:` entries by method name
+  TaskStreamParams tasks;
+  int pick_ticks = 0, place_ticks = 0;
+  int window_ticks = 600;
+  // Optional reference numbers from the paper: paper[map][density][method] = throughput/min.
+  nlohmann::json paper = nlohmann::json::object();
+  nlohmann::json resolved;  // the config with every default filled in, echoed into results
+};
+
+// One run of a sweep.
+struct RunSpec {
+  int index = 0;  // position in the expanded list (0-based)
+  std::string map;
+  double density = 0.3;
+  int agents = 40;
+  std::string method;
+  std::uint64_t seed = 1;
+  // "map|density|agents|method|seed": identifies a run across files (resume, merge).
+  std::string key() const;
+};
+
+// Parses and checks a config: every map loads, every method and the planner exist and accept
+// their parameters, every map has room for the robots.
+ExperimentConfig load_config(const std::string& path, const AllocatorRegistry& allocators,
+                             const PlannerRegistry& planners);
+ExperimentConfig parse_config(const std::string& yaml_text, const std::string& file,
+                              const AllocatorRegistry& allocators, const PlannerRegistry& planners);
+
+std::vector<RunSpec> expand_runs(const ExperimentConfig& config);
+
+}  // namespace m2m

@@ -1,0 +1,92 @@
+#include "regression_check.hpp"
+
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "results.hpp"
+#include "util/input_error.hpp"
+
+namespace m2m {
+
+namespace {
+
+std::string table_key(const nlohmann::json& t) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", t["density"].get<double>());
+  return t["map"].get<std::string>() + " rho=" + buf + " M=" + std::to_string(t["agents"].get<int>()) +
+         " " + t["method"].get<std::string>();
+}
+
+}  // namespace
+
+CheckReport check_against_baseline(const nlohmann::json& results, const nlohmann::json& baseline,
+                                   double tolerance) {
+  CheckReport report;
+  std::string& out = report.text;
+  char line[512];
+  for (const auto& r : results["runs"]) {
+    if (r.value("status", "ok") != "ok") {
+      report.passed = false;
+      out += "FAIL run " + run_key(r) + " failed: " + r.value("error", "") + "\n";
+    }
+    if (r.value("collisions", 0) != 0) {
+      report.passed = false;
+      out += "FAIL run " + run_key(r) + " collided\n";
+    }
+  }
+  std::map<std::string, nlohmann::json> now;
+  for (const auto& t : results["tables"]) now[table_key(t)] = t;
+  for (const auto& b : baseline["tables"]) {
+    const std::string key = table_key(b);
+    const auto it = now.find(key);
+    if (it == now.end()) {
+      report.passed = false;
+      out += "FAIL " + key + ": missing from the results\n";
+      continue;
+    }
+    const double base = b["throughput_per_min"]["mean"].get<double>();
+    const double cur = it->second["throughput_per_min"]["mean"].get<double>();
+    const double change = base > 0 ? (cur - base) / base : 0.0;
+    const bool ok = change >= -tolerance;
+    std::snprintf(line, sizeof line, "%s %s: throughput %.3f -> %.3f tasks/min (%+.1f%%, tolerance -%.1f%%)\n",
+                  ok ? "ok  " : "FAIL", key.c_str(), base, cur, 100 * change, 100 * tolerance);
+    out += line;
+    report.passed &= ok;
+  }
+  out += report.passed ? "check passed\n" : "check FAILED\n";
+  return report;
+}
+
+nlohmann::json merge_results(const std::vector<nlohmann::json>& parts,
+                             const std::vector<std::string>& names) {
+  if (parts.empty()) throw InputError("merge: no input files");
+  const nlohmann::json& config = parts.front()["config"];
+  nlohmann::json runs = nlohmann::json::array();
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (parts[i]["config"] != config)
+      throw_input_error(names[i], 0, "its config differs from that of " + names.front() +
+                                         ": only parts of one sweep can be merged");
+    for (const auto& r : parts[i]["runs"])
+      if (seen.insert(run_key(r)).second) runs.push_back(r);
+  }
+  // Sweep order: map, density, agents, method, seed as the config lists them.
+  auto index_in = [](const nlohmann::json& list, const nlohmann::json& v) {
+    for (std::size_t i = 0; i < list.size(); ++i)
+      if (list[i] == v) return static_cast<int>(i);
+    return static_cast<int>(list.size());
+  };
+  const nlohmann::json& sweep = config["sweep"];
+  std::stable_sort(runs.begin(), runs.end(), [&](const nlohmann::json& a, const nlohmann::json& b) {
+    auto rank = [&](const nlohmann::json& r) {
+      return std::make_tuple(index_in(sweep["map"], r["map"]), index_in(sweep["density"], r["density"]),
+                             index_in(sweep["agents"], r["agents"]), index_in(sweep["method"], r["method"]),
+                             index_in(config["seeds"], r["seed"]));
+    };
+    return rank(a) < rank(b);
+  });
+  return results_document(config, runs);
+}
+
+}  // namespace m2m

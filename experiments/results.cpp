@@ -1,0 +1,175 @@
+#include "results.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <unistd.h>
+
+#include "util/input_error.hpp"
+
+namespace m2m {
+
+namespace {
+
+nlohmann::json stats(const RunningStats& s) {
+  return {{"mean", s.mean()}, {"std", s.std()}, {"max", s.max()}};
+}
+
+double mean_of(const std::vector<double>& v) {
+  double sum = 0;
+  for (double x : v) sum += x;
+  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+}
+
+// Sample standard deviation (n - 1), as reported over seeds in the paper's tables.
+double std_of(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  const double m = mean_of(v);
+  double ss = 0;
+  for (double x : v) ss += (x - m) * (x - m);
+  return std::sqrt(ss / static_cast<double>(v.size() - 1));
+}
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+nlohmann::json run_entry(const RunSpec& spec, const std::string& planner, const RunMetrics& m,
+                         const std::string& error) {
+  nlohmann::json j = {
+      {"map", spec.map},
+      {"density", spec.density},
+      {"agents", spec.agents},
+      {"method", spec.method},
+      {"planner", planner},
+      {"seed", spec.seed},
+      {"status", error.empty() ? "ok" : "failed"},
+      {"ticks", m.ticks},
+      {"tasks_released", m.tasks_released},
+      {"tasks_completed", m.tasks_completed},
+      {"throughput_per_min", m.throughput_per_min()},
+      {"mean_service_time_ticks", m.service_time_ticks.mean()},
+      {"alloc_time_s", stats(m.alloc_time_s)},
+      {"plan_time_s", stats(m.plan_time_s)},
+      {"lns_iterations", {{"mean", m.lns_iterations.mean()}}},
+      {"planner_calls", m.planner_calls},
+      {"collisions", m.collisions},
+      {"planner_failures", m.planner_failures},
+      {"deadlock_exchanges", m.deadlock_exchanges},
+      {"throughput_series",
+       {{"window_ticks", m.window_ticks}, {"per_min", m.throughput_series_per_min()}}},
+      {"wall_time_s", m.wall_time_s},
+  };
+  if (!error.empty()) j["error"] = error;
+  return j;
+}
+
+std::string run_key(const nlohmann::json& run) {
+  RunSpec s;
+  s.map = run.at("map").get<std::string>();
+  s.density = run.at("density").get<double>();
+  s.agents = run.at("agents").get<int>();
+  s.method = run.at("method").get<std::string>();
+  s.seed = run.at("seed").get<std::uint64_t>();
+  return s.key();
+}
+
+nlohmann::json aggregate_tables(const nlohmann::json& runs) {
+  struct Group {
+    nlohmann::json head;
+    std::vector<double> throughput, alloc_mean;
+  };
+  std::vector<std::string> order;
+  std::map<std::string, Group> groups;
+  for (const auto& r : runs) {
+    if (r.value("status", "ok") != "ok") continue;
+    std::ostringstream key;
+    key << r.at("map").get<std::string>() << "|" << r.at("density").get<double>() << "|"
+        << r.at("agents").get<int>() << "|" << r.at("method").get<std::string>();
+    auto [it, fresh] = groups.try_emplace(key.str());
+    if (fresh) {
+      order.push_back(key.str());
+      it->second.head = {{"map", r["map"]}, {"density", r["density"]}, {"agents", r["agents"]},
+                         {"method", r["method"]}};
+    }
+    it->second.throughput.push_back(r.at("throughput_per_min").get<double>());
+    it->second.alloc_mean.push_back(r.at("alloc_time_s").at("mean").get<double>());
+  }
+  nlohmann::json tables = nlohmann::json::array();
+  for (const auto& k : order) {
+    const Group& g = groups[k];
+    nlohmann::json t = g.head;
+    t["runs"] = g.throughput.size();
+    t["throughput_per_min"] = {{"mean", mean_of(g.throughput)},
+                               {"median", median_of(g.throughput)},
+                               {"std", std_of(g.throughput)}};
+    t["alloc_time_s"] = {{"mean", mean_of(g.alloc_mean)}, {"std", std_of(g.alloc_mean)}};
+    tables.push_back(t);
+  }
+  return tables;
+}
+
+nlohmann::json results_document(const nlohmann::json& config, const nlohmann::json& runs) {
+  return {{"schema", kResultsSchema},
+          {"config", config},
+          {"generator", {{"version", M2M_VERSION}, {"git", M2M_GIT}}},
+          {"runs", runs},
+          {"tables", aggregate_tables(runs)}};
+}
+
+nlohmann::json read_results(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw_input_error(path, 0, "cannot open the results file");
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw_input_error(path, 0, std::string("not valid JSON: ") + e.what());
+  }
+  if (!doc.is_object() || doc.value("schema", "") != kResultsSchema)
+    throw_input_error(path, 0, std::string("expected a results file with \"schema\": \"") +
+                                   kResultsSchema + "\"");
+  if (!doc.contains("runs") || !doc["runs"].is_array())
+    throw_input_error(path, 0, "expected a \"runs\" list");
+  return doc;
+}
+
+void write_json_atomic(const std::string& path, const nlohmann::json& doc) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  if (target.has_parent_path()) fs::create_directories(target.parent_path());
+  const fs::path tmp = target.string() + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << doc.dump(2) << "\n";
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, target);
+}
+
+nlohmann::json without_timings(const nlohmann::json& doc) {
+  nlohmann::json out = doc;
+  auto strip_run = [](nlohmann::json& r) {
+    r.erase("alloc_time_s");
+    r.erase("plan_time_s");
+    r.erase("wall_time_s");
+  };
+  if (out.contains("runs"))
+    for (auto& r : out["runs"]) strip_run(r);
+  if (out.contains("tables"))
+    for (auto& t : out["tables"]) t.erase("alloc_time_s");
+  if (out.contains("generator")) out.erase("generator");
+  return out;
+}
+
+}  // namespace m2m

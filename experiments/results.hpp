@@ -1,0 +1,39 @@
+#pragma once
+// The results file (DESIGN.md §4, "schema": "m2m.results.v1"): the resolved config, the generator,
+// one entry per run and the aggregated tables. Files are written atomically (temporary file in the
+// same folder, then rename), so a reader never sees a half-written file.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "config.hpp"
+#include "sim/metrics.hpp"
+
+namespace m2m {
+
+inline constexpr const char* kResultsSchema = "m2m.results.v1";
+
+// One run's entry. `error` non-empty marks a failed run (status "failed").
+nlohmann::json run_entry(const RunSpec& spec, const std::string& planner, const RunMetrics& m,
+                         const std::string& error = "");
+
+// Aggregation per (map, density, agents, method) over the successful runs, in first-seen order:
+// runs, throughput per minute (mean, median, std), allocation time per call (mean, std).
+nlohmann::json aggregate_tables(const nlohmann::json& runs);
+
+// The whole document for `runs` (tables included).
+nlohmann::json results_document(const nlohmann::json& config, const nlohmann::json& runs);
+
+// Reads a results file; InputError when missing, not JSON or of another schema.
+nlohmann::json read_results(const std::string& path);
+// Writes `doc` to `path` atomically.
+void write_json_atomic(const std::string& path, const nlohmann::json& doc);
+
+// The run's identity across files: "map|density|agents|method|seed".
+std::string run_key(const nlohmann::json& run);
+
+// A copy without the fields that measure wall time (for determinism comparisons).
+nlohmann::json without_timings(const nlohmann::json& doc);
+
+}  // namespace m2m

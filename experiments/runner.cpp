@@ -1,0 +1,162 @@
+#include "runner.hpp"
+
+#include <atomic>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "grid/layouts.hpp"
+#include "results.hpp"
+#include "sim/simulation.hpp"
+#include "util/budget.hpp"
+
+namespace m2m {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+std::string format_seconds(double s) {
+  char buf[32];
+  if (s >= 3600) {
+    std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);
+  } else if (s >= 60) {
+    std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.1fs", s);
+  }
+  return buf;
+}
+
+}  // namespace
+
+void request_stop() { g_stop = true; }
+
+std::vector<RunSpec> shard_runs(const std::vector<RunSpec>& runs, int k, int n) {
+  std::vector<RunSpec> out;
+  for (const RunSpec& r : runs)
+    if (r.index % n == k - 1) out.push_back(r);
+  return out;
+}
+
+nlohmann::json run_one(const RunSpec& spec, const ExperimentConfig& config, const Warehouse& warehouse,
+                       const AllocatorRegistry& allocators, const PlannerRegistry& planners) {
+  SimParams params;
+  params.ticks = config.ticks;
+  params.agents = spec.agents;
+  params.density = spec.density;
+  params.tasks = config.tasks;
+  params.pick_ticks = config.pick_ticks;
+  params.place_ticks = config.place_ticks;
+  params.window_ticks = config.window_ticks;
+  params.seed = spec.seed;
+  const auto it = config.method_params.find(spec.method);
+  const YAML::Node method_params = it != config.method_params.end() ? it->second : YAML::Node();
+  RunMetrics metrics;
+  metrics.window_ticks = config.window_ticks;
+  try {
+    auto allocator = allocators.make(spec.method, method_params, config.file, "methods." + spec.method);
+    auto planner = planners.make(config.planner, config.planner_params, config.file, "planner");
+    Simulation sim(warehouse, *allocator, *planner, params);
+    try {
+      metrics = sim.run();
+    } catch (const std::exception& e) {
+      metrics = sim.metrics();
+      return run_entry(spec, config.planner, metrics, e.what());
+    }
+  } catch (const std::exception& e) {
+    return run_entry(spec, config.planner, metrics, e.what());
+  }
+  return run_entry(spec, config.planner, metrics);
+}
+
+SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& options,
+                       const AllocatorRegistry& allocators, const PlannerRegistry& planners) {
+  const std::string output = options.output.empty() ? config.output : options.output;
+  const std::vector<RunSpec> runs = shard_runs(expand_runs(config), options.shard_k, options.shard_n);
+  SweepOutcome outcome;
+  outcome.runs_total = static_cast<int>(runs.size());
+
+  // Finished runs already in the file (resume), by key, in file order.
+  nlohmann::json done = nlohmann::json::array();
+  std::set<std::string> done_keys;
+  if (options.resume && !output.empty() && std::filesystem::exists(output)) {
+    for (const auto& r : read_results(output)["runs"])
+      if (r.value("status", "") == "ok" && done_keys.insert(run_key(r)).second) done.push_back(r);
+  }
+  std::vector<RunSpec> todo;
+  for (const RunSpec& r : runs)
+    if (!done_keys.count(r.key())) todo.push_back(r);
+  outcome.runs_skipped = outcome.runs_total - static_cast<int>(todo.size());
+
+  // One Warehouse per map, built before the workers start and shared read-only.
+  std::map<std::string, std::unique_ptr<Warehouse>> warehouses;
+  for (const RunSpec& r : todo)
+    if (!warehouses.count(r.map))
+      warehouses.emplace(r.map, std::make_unique<Warehouse>(load_map_spec(r.map).grid));
+
+  std::mutex mutex;
+  nlohmann::json finished = done;
+  auto write = [&] {
+    // Runs in sweep order, whatever order they finished in.
+    std::map<std::string, int> order;
+    for (const RunSpec& r : runs) order[r.key()] = r.index;
+    nlohmann::json sorted = finished;
+    std::stable_sort(sorted.begin(), sorted.end(), [&](const nlohmann::json& a, const nlohmann::json& b) {
+      return order[run_key(a)] < order[run_key(b)];
+    });
+    outcome.document = results_document(config.resolved, sorted);
+    if (!output.empty()) write_json_atomic(output, outcome.document);
+  };
+  if (todo.empty()) write();
+
+  const Stopwatch clock;
+  std::atomic<std::size_t> next{0};
+  int completed_here = 0;
+  auto worker = [&] {
+    while (!g_stop) {
+      const std::size_t i = next++;
+      if (i >= todo.size()) return;
+      const RunSpec& spec = todo[i];
+      nlohmann::json entry = run_one(spec, config, *warehouses.at(spec.map), allocators, planners);
+      std::lock_guard<std::mutex> lock(mutex);
+      finished.push_back(entry);
+      ++completed_here;
+      if (entry["status"] != "ok") ++outcome.runs_failed;
+      write();
+      if (options.summaries) {
+        std::printf("[%d/%zu] %-22s rho=%-4g M=%-3d %-9s seed=%-3llu %s  %.2f tasks/min  %lld done  "
+                    "alloc %.2f ms  plan %.2f ms  %s\n",
+                    completed_here, todo.size(), spec.map.c_str(), spec.density, spec.agents,
+                    spec.method.c_str(), static_cast<unsigned long long>(spec.seed),
+                    entry["status"] == "ok" ? "ok" : "FAILED",
+                    entry["throughput_per_min"].get<double>(),
+                    static_cast<long long>(entry["tasks_completed"].get<std::int64_t>()),
+                    1e3 * entry["alloc_time_s"]["mean"].get<double>(),
+                    1e3 * entry["plan_time_s"]["mean"].get<double>(),
+                    entry["status"] == "ok" ? "" : entry["error"].get<std::string>().c_str());
+        std::fflush(stdout);
+      }
+      if (options.progress) {
+        const double elapsed = clock.seconds();
+        const double eta = elapsed / completed_here * static_cast<double>(todo.size() - completed_here);
+        std::fprintf(stderr, "\r%d/%zu runs done, %s elapsed, ETA %s   ", completed_here, todo.size(),
+                     format_seconds(elapsed).c_str(), format_seconds(eta).c_str());
+        if (completed_here == static_cast<int>(todo.size())) std::fprintf(stderr, "\n");
+      }
+    }
+  };
+  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(todo.size())));
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  outcome.runs_done = completed_here;
+  return outcome;
+}
+
+}  // namespace m2m

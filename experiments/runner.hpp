@@ -1,0 +1,46 @@
+#pragma once
+// Runs the sweep of a config (DESIGN.md §4): every RunSpec on `jobs` worker threads (each run
+// single-threaded and independent; a map's Warehouse, with its distance table, built once and
+// shared read-only). The results file is rewritten atomically after every finished run, so a
+// finished run is never lost; `resume` skips the runs the file already holds as finished.
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "alloc/allocator.hpp"
+#include "config.hpp"
+#include "mapf/planner.hpp"
+#include "sim/warehouse.hpp"
+
+namespace m2m {
+
+struct RunnerOptions {
+  std::string output;  // results path ("" = config.output)
+  int jobs = 1;
+  int shard_k = 1, shard_n = 1;  // run every shard_n-th run starting at shard_k (1-based)
+  bool resume = false;
+  bool progress = false;  // progress and ETA on stderr
+  bool summaries = true;  // one summary line per finished run on stdout
+};
+
+struct SweepOutcome {
+  int runs_total = 0, runs_done = 0, runs_skipped = 0, runs_failed = 0;
+  nlohmann::json document;
+};
+
+// One run, start to end. Throws nothing: a failed run comes back with "status": "failed".
+nlohmann::json run_one(const RunSpec& spec, const ExperimentConfig& config, const Warehouse& warehouse,
+                       const AllocatorRegistry& allocators, const PlannerRegistry& planners);
+
+SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& options,
+                       const AllocatorRegistry& allocators, const PlannerRegistry& planners);
+
+// The runs of shard k of n (1-based k).
+std::vector<RunSpec> shard_runs(const std::vector<RunSpec>& runs, int k, int n);
+
+// Requests a clean stop (e.g. from a SIGINT handler): runs in progress finish and are written,
+// no new run starts.
+void request_stop();
+
+}  // namespace m2m

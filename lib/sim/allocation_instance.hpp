@@ -1,0 +1,42 @@
+#pragma once
+// Stand-alone allocation instances built as the simulation builds them (inventory at a density,
+// tasks from the task stream, robots on distinct random home cells), for benchmarks and tests of
+// allocators (paper Table IV: A_initial scalability). The instance owns everything the problem
+// points to.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "alloc/allocation_problem.hpp"
+#include "grid/distance_table.hpp"
+#include "grid/grid.hpp"
+#include "warehouse/inventory.hpp"
+#include "warehouse/sku_index.hpp"
+#include "warehouse/task.hpp"
+
+namespace m2m {
+
+struct AllocationInstance {
+  std::unique_ptr<Grid> grid;
+  std::unique_ptr<DistanceTable> dist;
+  std::unique_ptr<Inventory> inventory;
+  std::unique_ptr<SkuIndex> skus;
+  std::vector<Task> tasks;
+  AllocationProblem problem;  // points into the members above
+};
+
+// `robots` robots without committed tasks on distinct random home cells; `tasks` free tasks
+// released by the task stream (max_active = tasks, 30 SKUs) into an inventory filled at `density`.
+AllocationInstance make_allocation_instance(const std::string& map_spec, int robots, int tasks,
+                                            double density, std::uint64_t seed, int beta = 3);
+
+// The allocation view of a world state: live cell sets of every free task (cells reserved by
+// tasks outside `free_tasks` removed; tasks with equal sets share one entry).
+AllocationProblem build_allocation_problem(const Grid& grid, const DistanceTable& dist,
+                                           const Inventory& inventory, const SkuIndex* skus,
+                                           const std::vector<RobotView>& robots,
+                                           const std::vector<const Task*>& free_tasks,
+                                           std::int64_t now, int beta);
+
+}  // namespace m2m

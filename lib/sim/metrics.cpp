@@ -1,0 +1,44 @@
+#include "sim/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace m2m {
+
+void RunningStats::add(double x) {
+  ++n_;
+  const double delta = x - mean_;
+  mean_ += delta / static_cast<double>(n_);
+  m2_ += delta * (x - mean_);
+  max_ = n_ == 1 ? x : std::max(max_, x);
+}
+
+double RunningStats::std() const {
+  return n_ > 1 ? std::sqrt(m2_ / static_cast<double>(n_)) : 0.0;
+}
+
+void RunMetrics::record_completion(std::int64_t tick, std::int64_t service_ticks) {
+  ++tasks_completed;
+  service_time_ticks.add(static_cast<double>(service_ticks));
+  const auto w = static_cast<std::size_t>(tick / window_ticks);
+  if (completed_per_window.size() <= w) completed_per_window.resize(w + 1, 0);
+  ++completed_per_window[w];
+}
+
+double RunMetrics::throughput_per_min() const {
+  return ticks > 0 ? static_cast<double>(tasks_completed) / static_cast<double>(ticks) * 60.0 : 0.0;
+}
+
+std::vector<double> RunMetrics::throughput_series_per_min() const {
+  // Only whole windows: a partial last window would understate the rate.
+  const std::int64_t windows = ticks / window_ticks;
+  std::vector<double> out;
+  for (std::int64_t w = 0; w < windows; ++w) {
+    const auto i = static_cast<std::size_t>(w);
+    const double done = i < completed_per_window.size() ? static_cast<double>(completed_per_window[i]) : 0.0;
+    out.push_back(done / window_ticks * 60.0);
+  }
+  return out;
+}
+
+}  // namespace m2m

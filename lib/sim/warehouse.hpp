@@ -1,0 +1,20 @@
+#pragma once
+// A map with its distance table: built once per map and shared read-only between all runs of a
+// sweep (DESIGN.md §3). Not movable, since the table refers to the grid.
+#include <memory>
+
+#include "grid/distance_table.hpp"
+#include "grid/grid.hpp"
+
+namespace m2m {
+
+struct Warehouse {
+  explicit Warehouse(Grid g) : grid(std::move(g)), dist(grid) {}
+  Warehouse(const Warehouse&) = delete;
+  Warehouse& operator=(const Warehouse&) = delete;
+
+  const Grid grid;
+  const DistanceTable dist;
+};
+
+}  // namespace m2m
