@@ -62,7 +62,10 @@ int cmd_list(const Registries& reg) {
 }
 
 int cmd_map(const std::string& spec, const std::string& size, bool grid_only) {
-  const LoadedMap loaded = load_map_spec(spec, {}, size);
+  // The picture and the reachability verdict are shown even for a broken warehouse.
+  MapOptions options;
+  options.validate = false;
+  const LoadedMap loaded = load_map_spec(spec, options, size);
   for (const auto& w : loaded.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   std::fputs((grid_only ? grid_text(loaded.grid) : describe_map(loaded.grid)).c_str(), stdout);
   return 0;

@@ -9,7 +9,10 @@
 //    the rule for the authors' file).
 //  - MovingAI `.map`: `type octile`, `height H`, `width W`, `map`, rows (`.` `G` `S` passable,
 //    `@` `O` `T` `W` blocked). Roles are assigned by MapOptions::movingai (see below).
-// Every error is an InputError naming the file, the line and what was expected.
+// The format is detected from the first line. CRLF line endings and a missing final newline (the
+// authors' files have none) are accepted; blank lines between the header and the grid and after
+// the grid are skipped. Every error is an InputError "FILE:LINE: what was expected"; columns in
+// messages are 1-based text columns, while "row R, col C" are 0-based grid coordinates.
 #include <string>
 #include <vector>
 
@@ -17,13 +20,27 @@
 
 namespace m2m {
 
+// Maps larger than this are rejected from the header, before anything is allocated.
+inline constexpr int kMaxMapSide = 4096;
+inline constexpr int kMaxMapCells = 4'000'000;
+
 struct MapOptions {
   // kiva: an `e` endpoint in a row below the lowest row containing a home cell becomes a station;
-  // every other `e` is storage.
+  // every other `e` is storage. This is the rule of the authors' 27x50 restricted file, whose
+  // driveway rows lie below the home band. When it yields no station (homes not in a band above
+  // the dock: RHCR's kiva.map has its homes at the left and right sides, in every endpoint row) or
+  // when this flag is false, the outer-columns rule applies instead, with a warning: the endpoints
+  // in the first and last `kiva_station_columns` columns that contain endpoints become stations
+  // (for RHCR's kiva.map: columns 7 and 38, the shelf ends facing the side home blocks, 32
+  // stations and 448 storage cells).
   bool kiva_stations_below_homes = true;
+  int kiva_station_columns = 1;
   // MovingAI: a passable cell in the first or last `movingai_station_columns` columns is a
   // station; else a passable cell with an obstacle 4-neighbour is storage; else a home cell.
+  // Only cells inside the grid count as obstacle neighbours (the border does not).
   int movingai_station_columns = 2;
+  // Run validate_warehouse after parsing (off for `m2m map`, which reports the problem instead).
+  bool validate = true;
 };
 
 struct LoadedMap {
@@ -31,7 +48,8 @@ struct LoadedMap {
   std::vector<std::string> warnings;  // e.g. stale header counts
 };
 
-// Reads and parses a map file; `grid.name` is the file's base name.
+// Reads and parses a map file; `grid.name` is the file's base name. Validates unless
+// options.validate is false.
 LoadedMap load_map_file(const std::string& path, const MapOptions& options = {});
 // Parses map text; `source` names the input in messages.
 LoadedMap parse_map_text(const std::string& text, const std::string& source,
@@ -40,5 +58,10 @@ LoadedMap parse_map_text(const std::string& text, const std::string& source,
 // Checks what every simulation needs: at least one storage, station and home cell, and every
 // endpoint reachable from every other. Throws InputError naming `source` otherwise.
 void validate_warehouse(const Grid& grid, const std::string& source);
+
+// One BFS from the first endpoint (storage, station or home cell) in cell order; returns the first
+// endpoint in cell order that it does not reach, or kNoCell when all are reached (the grid is
+// 4-connected and undirected, so then every endpoint reaches every other).
+Cell first_unreachable_endpoint(const Grid& grid);
 
 }  // namespace m2m

@@ -34,11 +34,16 @@ std::vector<Cell> assign_goals(const Grid& grid, const std::vector<GoalRequest>&
       goals[i] = robots[i].task_goal;
       taken.insert(goals[i]);
     }
+  // Idle robots stay where they are if they can, before any robot is moved elsewhere.
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (goals[i] != kNoCell || robots[i].send_home || taken.count(robots[i].cell)) continue;
+    goals[i] = robots[i].cell;
+    taken.insert(goals[i]);
+  }
   for (std::size_t i = 0; i < robots.size(); ++i) {
     if (goals[i] != kNoCell) continue;
     const GoalRequest& r = robots[i];
-    Cell g = r.send_home ? r.home : r.cell;
-    if (taken.count(g)) g = r.home;
+    Cell g = r.home;
     if (taken.count(g)) g = nearest_free(grid, r.cell, taken);
     goals[i] = g;
     taken.insert(g);

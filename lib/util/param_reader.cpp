@@ -67,11 +67,17 @@ std::string ParamReader::key_path(const std::string& key) const {
 }
 
 bool ParamReader::has(const std::string& key) const {
-  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+  const YAML::Node n = child(key);
+  return n.IsDefined() && !n.IsNull();
 }
 
 YAML::Node ParamReader::child(const std::string& key) const {
-  return node_.IsMap() ? node_[key] : YAML::Node();
+  // Through a const node, so a missing key adds nothing; yaml-cpp's missing-key node is invalid
+  // (most calls on it throw), so it is replaced by a plain undefined node.
+  if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node& map = node_;
+  const YAML::Node n = map[key];
+  return n.IsDefined() ? n : YAML::Node(YAML::NodeType::Undefined);
 }
 
 void ParamReader::fail(const std::string& key, const std::string& what) const {

@@ -1,0 +1,111 @@
+// Config parsing and its bad-input messages (issue 2, DESIGN.md §4).
+#include <catch2/catch.hpp>
+
+#include "config.hpp"
+#include "test_paths.hpp"
+#include "util/input_error.hpp"
+
+using namespace m2m;
+using Catch::Matchers::Contains;
+
+namespace {
+
+struct Registries {
+  AllocatorRegistry allocators{"method"};
+  PlannerRegistry planners{"planner"};
+  Registries() {
+    register_builtin_allocators(allocators);
+    register_builtin_planners(planners);
+  }
+};
+
+ExperimentConfig parse(const std::string& text) {
+  static const Registries reg;
+  return parse_config(text, "cfg.yaml", reg.allocators, reg.planners);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST_CASE("A config expands into the cartesian product of its sweep, seeds innermost", "[config]") {
+  const ExperimentConfig c = parse(
+      "name: t\nseeds: 2\nticks: 50\n"
+      "sweep: {map: [restricted, open], density: [0.3, 0.6], agents: [10], method: [nearest]}\n");
+  CHECK(c.ticks == 50);
+  CHECK(c.seeds == std::vector<std::uint64_t>{1, 2});
+  CHECK(c.tasks.release_per_tick == 4);
+  CHECK(c.tasks.max_active == 120);
+  CHECK(c.tasks.skus == 30);
+  CHECK(c.planner == "pbs");
+  const auto runs = expand_runs(c);
+  REQUIRE(runs.size() == 8);
+  CHECK(runs[0].key() == "restricted|0.3|10|nearest|1");
+  CHECK(runs[1].key() == "restricted|0.3|10|nearest|2");
+  CHECK(runs[2].key() == "restricted|0.6|10|nearest|1");
+  CHECK(runs[7].key() == "open|0.6|10|nearest|2");
+  CHECK(c.resolved["sweep"]["map"] == nlohmann::json({"restricted", "open"}));
+  CHECK(c.resolved["planner"]["name"] == "pbs");
+}
+
+TEST_CASE("Explicit seed lists and the demo config", "[config]") {
+  CHECK(parse("seeds: [3, 9]\nsweep: {method: nearest}\n").seeds == std::vector<std::uint64_t>{3, 9});
+  static const Registries reg;
+  const ExperimentConfig demo =
+      load_config(test::source_dir() + "/configs/demo.yaml", reg.allocators, reg.planners);
+  CHECK_FALSE(expand_runs(demo).empty());
+}
+
+TEST_CASE("Config syntax error names the file and line", "[config][errors]") {
+  CHECK_THAT(error_of("name: x\nsweep: {map: [restricted\nticks: 3\n"),
+             Contains("cfg.yaml:") && Contains("YAML syntax error"));
+}
+
+TEST_CASE("Unknown config key suggests the nearest valid one", "[config][errors]") {
+  CHECK_THAT(error_of("name: x\ntick: 100\n"),
+             Contains("cfg.yaml:2") && Contains("unknown key 'tick'") && Contains("did you mean 'ticks'"));
+  CHECK_THAT(error_of("sweep: {maps: [restricted]}\n"),
+             Contains("unknown key 'sweep.maps'") && Contains("did you mean 'map'"));
+}
+
+TEST_CASE("Wrong type in a config", "[config][errors]") {
+  CHECK_THAT(error_of("ticks: lots\n"),
+             Contains("cfg.yaml:1") && Contains("'ticks'") && Contains("expected an integer"));
+  CHECK_THAT(error_of("sweep: {agents: [ten]}\n"),
+             Contains("'sweep.agents[0]'") && Contains("expected a robot count"));
+}
+
+TEST_CASE("Density outside (0, 1)", "[config][errors]") {
+  CHECK_THAT(error_of("sweep: {density: [0.3, 1.5]}\n"),
+             Contains("cfg.yaml:1") && Contains("'sweep.density[1]'") &&
+                 Contains("expected a density in (0, 1), got 1.5"));
+  CHECK_THAT(error_of("sweep: {density: 0}\n"), Contains("expected a density in (0, 1)"));
+}
+
+TEST_CASE("More agents than home cells", "[config][errors]") {
+  CHECK_THAT(error_of("sweep: {map: [restricted], agents: [94], method: [nearest]}\n"),
+             Contains("'sweep.agents'") && Contains("94 robots do not fit the 93 home cells"));
+}
+
+TEST_CASE("Unknown map or method name", "[config][errors]") {
+  CHECK_THAT(error_of("sweep: {map: [restricterd], method: [nearest]}\n"),
+             Contains("'sweep.map'") && Contains("restricterd"));
+  CHECK_THAT(error_of("sweep: {method: [m2n]}\n"),
+             Contains("'sweep.method[0]'") && Contains("unknown method 'm2n'"));
+  CHECK_THAT(error_of("sweep: {method: [nearest]}\nplanner: pbz\n"),
+             Contains("unknown planner 'pbz'") && Contains("did you mean 'pbs'"));
+}
+
+TEST_CASE("Method parameters are checked by name, type and range", "[config][errors]") {
+  CHECK_THAT(error_of("sweep: {method: [nearest]}\nmethods: {nearest: {beta: 2}}\n"),
+             Contains("unknown key 'methods.nearest.beta'"));
+  CHECK_THAT(error_of("sweep: {method: [nearest]}\nmethods: {nearset: {}}\n"),
+             Contains("'methods.nearset'") && Contains("did you mean 'nearest'"));
+}
