@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
 #include <string>
 
 #include "alloc/allocation_problem.hpp"
 #include "sim/allocation_instance.hpp"
+#include "mapf/prioritized_fallback.hpp"
 #include "sim/deadlock_breaking.hpp"
 #include "sim/goals.hpp"
 #include "sim/tick_validation.hpp"
@@ -201,11 +203,23 @@ void Simulation::plan() {
     problem.goals = goals = current_goals();
     result = planner_.plan(problem, planner_.budget());
   }
-  metrics_.plan_time_s.add(clock.seconds());
   if (!result.success) {
-    ++metrics_.planner_failures;  // keep the previous joint plan; robots at its end wait
-    return;
+    ++metrics_.planner_failures;
+    // Robots nearest their goals first: they are the likeliest to get them.
+    std::vector<int> order(robots_.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+      return warehouse_.dist(problem.starts[ua], goals[ua]) < warehouse_.dist(problem.starts[ub], goals[ub]);
+    });
+    FallbackPlan fallback = plan_prioritized_fallback(problem, order, planner_.budget());
+    if (fallback.result.success) {
+      ++metrics_.fallback_plans;
+      result = std::move(fallback.result);
+    }
   }
+  metrics_.plan_time_s.add(clock.seconds());
+  if (!result.success) return;  // keep the previous joint plan; robots at its end wait
   paths_ = std::move(result.paths);
   planned_goals_ = goals;
   plan_tick_ = tick_;
