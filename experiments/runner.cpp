@@ -85,7 +85,8 @@ SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& opti
   nlohmann::json done = nlohmann::json::array();
   std::set<std::string> done_keys;
   if (options.resume && !output.empty() && std::filesystem::exists(output)) {
-    for (const auto& r : read_results(output)["runs"])
+    const nlohmann::json previous = read_results(output);  // kept alive for the loop
+    for (const auto& r : previous["runs"])
       if (r.value("status", "") == "ok" && done_keys.insert(run_key(r)).second) done.push_back(r);
   }
   std::vector<RunSpec> todo;

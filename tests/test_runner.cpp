@@ -1,0 +1,192 @@
+// Sweeps: parallel workers, shards and merge, resume, regression checks (issue 6), and crash
+// safety of the m2m command under SIGKILL (issue 7).
+#include <catch2/catch.hpp>
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "config.hpp"
+#include "regression_check.hpp"
+#include "results.hpp"
+#include "runner.hpp"
+#include "test_paths.hpp"
+
+using namespace m2m;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Registries {
+  AllocatorRegistry allocators{"method"};
+  PlannerRegistry planners{"planner"};
+  Registries() {
+    register_builtin_allocators(allocators);
+    register_builtin_planners(planners);
+  }
+};
+
+const Registries& registries() {
+  static const Registries reg;
+  return reg;
+}
+
+const char* kSweep =
+    "name: runner-test\nseeds: [1, 2]\nticks: 150\n"
+    "sweep: {map: [restricted], density: [0.3, 0.6], agents: [12], method: [nearest]}\n";
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("m2m_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+SweepOutcome sweep(const ExperimentConfig& c, const std::string& out, int jobs, int k = 1, int n = 1,
+                   bool resume = false) {
+  RunnerOptions o;
+  o.output = out;
+  o.jobs = jobs;
+  o.shard_k = k;
+  o.shard_n = n;
+  o.resume = resume;
+  o.summaries = false;
+  return run_sweep(c, o, registries().allocators, registries().planners);
+}
+
+ExperimentConfig config(const std::string& text) {
+  return parse_config(text, "sweep.yaml", registries().allocators, registries().planners);
+}
+
+}  // namespace
+
+TEST_CASE("Sweeps are deterministic across repeats and worker counts", "[runner]") {
+  const fs::path d = temp_dir("determinism");
+  const ExperimentConfig c = config(kSweep);
+  const SweepOutcome a = sweep(c, (d / "a.json").string(), 1);
+  const SweepOutcome b = sweep(c, (d / "b.json").string(), 2);
+  const SweepOutcome again = sweep(c, (d / "c.json").string(), 1);
+  REQUIRE(a.runs_done == 4);
+  REQUIRE(a.runs_failed == 0);
+  CHECK(without_timings(read_results((d / "a.json").string())) ==
+        without_timings(read_results((d / "b.json").string())));
+  CHECK(without_timings(a.document).dump() == without_timings(again.document).dump());
+  REQUIRE(a.document["tables"].size() == 2);
+  CHECK(a.document["tables"][0]["runs"] == 2);
+  fs::remove_all(d);
+}
+
+TEST_CASE("Shards merge to the result of one local sweep", "[runner]") {
+  const fs::path d = temp_dir("shards");
+  const ExperimentConfig c = config(kSweep);
+  const SweepOutcome full = sweep(c, (d / "full.json").string(), 1);
+  std::vector<nlohmann::json> parts;
+  std::vector<std::string> names;
+  for (int k = 1; k <= 3; ++k) {
+    const std::string p = (d / ("part" + std::to_string(k) + ".json")).string();
+    const SweepOutcome s = sweep(c, p, 1, k, 3);
+    CHECK(s.runs_total == (k == 1 ? 2 : 1));
+    parts.push_back(read_results(p));
+    names.push_back(p);
+  }
+  const nlohmann::json merged = merge_results(parts, names);
+  CHECK(without_timings(merged) == without_timings(full.document));
+  fs::remove_all(d);
+}
+
+TEST_CASE("Resume skips finished runs and repeats none", "[runner]") {
+  const fs::path d = temp_dir("resume");
+  const ExperimentConfig c = config(kSweep);
+  const std::string out = (d / "r.json").string();
+  const SweepOutcome full = sweep(c, (d / "full.json").string(), 1);
+  // An interrupted sweep: the file holds the first finished run only.
+  nlohmann::json partial = full.document;
+  partial["runs"].erase(partial["runs"].begin() + 1, partial["runs"].end());
+  write_json_atomic(out, partial);
+  const SweepOutcome resumed = sweep(c, out, 2, 1, 1, true);
+  CHECK(resumed.runs_skipped == 1);
+  CHECK(resumed.runs_done == 3);
+  CHECK(without_timings(read_results(out)) == without_timings(full.document));
+  const SweepOutcome again = sweep(c, out, 1, 1, 1, true);
+  CHECK(again.runs_done == 0);
+  CHECK(again.runs_skipped == 4);
+  fs::remove_all(d);
+}
+
+TEST_CASE("A deliberately worse result fails the regression check", "[runner]") {
+  const ExperimentConfig c = config(kSweep);
+  const SweepOutcome s = sweep(c, "", 1);
+  const nlohmann::json& base = s.document;
+  CHECK(check_against_baseline(base, base, 0.03).passed);
+  nlohmann::json worse = base;
+  for (auto& r : worse["runs"]) r["throughput_per_min"] = r["throughput_per_min"].get<double>() * 0.9;
+  worse["tables"] = aggregate_tables(worse["runs"]);
+  const CheckReport r = check_against_baseline(worse, base, 0.03);
+  CHECK_FALSE(r.passed);
+  CHECK_THAT(r.text, Catch::Matchers::Contains("FAIL") && Catch::Matchers::Contains("-10.0%"));
+  CHECK(check_against_baseline(worse, base, 0.15).passed);
+  nlohmann::json collided = base;
+  collided["runs"][0]["collisions"] = 1;
+  CHECK_FALSE(check_against_baseline(collided, base, 0.03).passed);
+  nlohmann::json failed = base;
+  failed["runs"][1]["status"] = "failed";
+  failed["runs"][1]["error"] = "boom";
+  CHECK_FALSE(check_against_baseline(failed, base, 0.03).passed);
+}
+
+namespace {
+
+// Starts `m2m run` and kills it with SIGKILL once `lines` run summaries have appeared on its
+// stdout (event-driven: no sleeping, no timing). Returns the exit status of the child.
+int run_and_kill(const std::string& config_path, const std::string& out, int lines) {
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    ::dup2(fds[1], 1);
+    ::close(fds[0]);
+    const std::string cli = test::cli_path();
+    ::execl(cli.c_str(), cli.c_str(), "run", config_path.c_str(), "-o", out.c_str(), "-j", "1",
+            "--quiet", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(fds[1]);
+  FILE* child_out = ::fdopen(fds[0], "r");
+  char buf[1024];
+  int seen = 0;
+  while (seen < lines && std::fgets(buf, sizeof buf, child_out)) ++seen;
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  std::fclose(child_out);
+  return status;
+}
+
+}  // namespace
+
+TEST_CASE("A sweep killed with SIGKILL resumes to the uninterrupted result", "[runner][crash]") {
+  const fs::path d = temp_dir("sigkill");
+  const std::string cfg = (d / "sweep.yaml").string();
+  std::ofstream(cfg) << kSweep;
+  const ExperimentConfig c = config(kSweep);
+  const SweepOutcome full = sweep(c, (d / "full.json").string(), 1);
+  for (int lines = 1; lines <= 3; ++lines) {
+    INFO("killed after " << lines << " runs");
+    const std::string out = (d / ("k" + std::to_string(lines) + ".json")).string();
+    const int status = run_and_kill(cfg, out, lines);
+    CHECK(WIFSIGNALED(status));
+    // Whatever moment the kill came at, the file is complete JSON holding the finished runs.
+    const nlohmann::json partial = read_results(out);
+    CHECK(partial["runs"].size() >= static_cast<std::size_t>(lines));
+    for (const auto& e : fs::directory_iterator(d))
+      CHECK(e.path().string().find(".tmp.") == std::string::npos);
+    const SweepOutcome resumed = sweep(c, out, 1, 1, 1, true);
+    CHECK(resumed.runs_skipped + resumed.runs_done == 4);
+    CHECK(without_timings(read_results(out)) == without_timings(full.document));
+  }
+  fs::remove_all(d);
+}
