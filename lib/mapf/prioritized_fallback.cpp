@@ -18,7 +18,8 @@ std::vector<Cell> nearest_cells(const Grid& grid, Cell from, std::size_t limit) 
   for (std::size_t head = 0; head < out.size() && out.size() < limit; ++head) {
     const int k = grid.neighbors(out[head], nb);
     for (int i = 0; i < k && out.size() < limit; ++i)
-      if (seen.insert(nb[static_cast<std::size_t>(i)]).second) out.push_back(nb[static_cast<std::size_t>(i)]);
+      if (seen.insert(nb[static_cast<std::size_t>(i)]).second)
+        out.push_back(nb[static_cast<std::size_t>(i)]);
   }
   return out;
 }

@@ -20,9 +20,9 @@
 namespace m2m {
 
 struct FallbackPlan {
-  PlanResult result;                   // success, paths (to the substitute goals where taken)
-  std::vector<Cell> goals;             // the goal each robot's path ends at
-  int substituted = 0;                 // robots that did not get their own goal
+  PlanResult result;        // success, paths (to the substitute goals where taken)
+  std::vector<Cell> goals;  // the goal each robot's path ends at
+  int substituted = 0;      // robots that did not get their own goal
 };
 
 // `order`: the first planning order (a permutation of the robots). `max_candidates` bounds the

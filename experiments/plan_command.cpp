@@ -1,0 +1,64 @@
+#include "plan_command.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <iostream>
+#include <limits>
+
+#include "grid/distance_table.hpp"
+#include "grid/layouts.hpp"
+#include "mapf/plan_validation.hpp"
+#include "mapf/planner.hpp"
+#include "mapf/scen.hpp"
+
+namespace m2m {
+
+int run_plan_command(const std::string& map, const std::string& scen, int k,
+                     const std::string& planner, double seconds, const std::string& out_path) {
+  const LoadedMap loaded = load_map_spec(map);
+  const Grid& grid = loaded.grid;
+  for (const auto& w : loaded.warnings) std::cerr << "warning: " << w << '\n';
+  const Scenario scenario = load_scen_file(scen, grid, k);
+
+  PlannerRegistry registry("planner");
+  register_builtin_planners(registry);
+  const auto solver = registry.make(planner, YAML::Node(), "command line", "--planner");
+  Budget budget = solver->budget();
+  if (seconds > 0) budget.time_limit_s = seconds;
+
+  const DistanceTable dist(grid);
+  PlanningProblem problem{&grid, &dist, scenario.starts, scenario.goals};
+  const Stopwatch clock;
+  const PlanResult result = solver->plan(problem, budget);
+  const double ms = clock.seconds() * 1000.0;
+
+  std::string invalid;
+  if (result.success) {
+    if (result.valid_for != std::numeric_limits<int>::max())
+      invalid = std::string("the planner returned a windowed plan (valid for ")
+                    .append(std::to_string(result.valid_for))
+                    .append(" ticks), not a full solution");
+    else
+      invalid = validate_plan(grid, problem.starts, problem.goals, result.paths, 0);
+  }
+  const bool solved = result.success && invalid.empty();
+  std::cout << "agents=" << problem.starts.size() << " planner=" << planner
+            << " success=" << (solved ? 1 : 0) << " runtime_ms=" << ms;
+  if (solved)
+    std::cout << " soc=" << sum_of_costs(result.paths) << " makespan=" << makespan(result.paths);
+  std::cout << " nodes=" << result.nodes << " low_level_calls=" << result.low_level_calls << '\n';
+  if (!invalid.empty())
+    std::cerr << "error: invalid plan from '" << planner << "': " << invalid << '\n';
+
+  if (!out_path.empty()) {
+    VisualizerLog info;
+    info.map_file = scenario.map_name.empty() ? map : scenario.map_name;
+    info.solver = planner;
+    info.solved = solved;
+    info.comp_time_ms = ms;
+    save_visualizer_log(out_path, grid, problem.starts, problem.goals, result.paths, info);
+  }
+  return solved ? 0 : 1;
+}
+
+}  // namespace m2m

@@ -1,0 +1,220 @@
+#include "mapf/pbs.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <memory>
+#include <optional>
+#include <utility>
+
+#include "mapf/plan_validation.hpp"
+#include "mapf/reservation_table.hpp"
+#include "mapf/space_time_astar.hpp"
+
+namespace m2m {
+
+namespace {
+
+// A high-level node: every robot's path and the priority order so far, as its transitive closure
+// (row i of `higher` is the bit set of robots with priority over i).
+struct Node {
+  std::vector<Path> paths;
+  std::vector<std::uint64_t> higher;
+  long long cost = 0;
+};
+
+Cell at_time(const Path& p, int t) {
+  return p[static_cast<std::size_t>(std::min<int>(t, static_cast<int>(p.size()) - 1))];
+}
+
+class PbsSearch {
+ public:
+  PbsSearch(const PlanningProblem& problem, const Budget& budget, const PbsOptions& options)
+      : problem_(problem),
+        budget_(budget),
+        n_(static_cast<int>(problem.starts.size())),
+        words_((n_ + 63) / 64),
+        window_(options.window > 0 ? options.window : SpaceTimeAStar::kNoWindow),
+        astar_(*problem.grid, *problem.dist),
+        hard_(problem.grid->size()),
+        soft_(problem.grid->size()),
+        tracker_(budget),
+        stamp_(2, std::vector<std::int64_t>(static_cast<std::size_t>(problem.grid->size()), -1)),
+        agent_(2, std::vector<int>(static_cast<std::size_t>(problem.grid->size()), -1)) {
+    if (options.window > 0) result_.valid_for = options.window;
+  }
+
+  PlanResult run() {
+    auto root = std::make_unique<Node>();
+    root->paths.resize(static_cast<std::size_t>(n_));
+    root->higher.assign(static_cast<std::size_t>(n_ * words_), 0);
+    bool ok = true;
+    for (int i = 0; i < n_ && ok; ++i) ok = replan(*root, i, /*root=*/true);
+    std::vector<std::unique_ptr<Node>> stack;
+    if (ok) stack.push_back(std::move(root));
+    while (!stack.empty() && !tracker_.exhausted()) {
+      std::unique_ptr<Node> node = std::move(stack.back());
+      stack.pop_back();
+      tracker_.spend();
+      ++result_.nodes;
+      const auto conflict = first_conflict(*node);
+      if (!conflict) {
+        result_.success = true;
+        result_.paths = std::move(node->paths);
+        break;
+      }
+      std::vector<std::unique_ptr<Node>> children;
+      for (const auto& [hi, lo] : {*conflict, std::pair{conflict->second, conflict->first}}) {
+        auto child = std::make_unique<Node>(*node);
+        add_priority(*child, hi, lo);
+        if (update_plan(*child, lo)) children.push_back(std::move(child));
+      }
+      // Depth first, the cheaper child on top of the stack.
+      std::stable_sort(children.begin(), children.end(),
+                       [](const auto& a, const auto& b) { return a->cost > b->cost; });
+      for (auto& c : children) stack.push_back(std::move(c));
+    }
+    result_.seconds = tracker_.seconds();
+    return result_;
+  }
+
+ private:
+  bool is_higher(const Node& node, int j, int i) const {  // j has priority over i
+    return (node.higher[static_cast<std::size_t>(i * words_ + j / 64)] >> (j % 64)) & 1U;
+  }
+  int rank(const Node& node, int i) const {
+    int k = 0;
+    for (int w = 0; w < words_; ++w)
+      k += std::popcount(node.higher[static_cast<std::size_t>(i * words_ + w)]);
+    return k;
+  }
+
+  // hi > lo, and so hi and everything above it over lo and everything below lo.
+  void add_priority(Node& node, int hi, int lo) const {
+    std::vector<std::uint64_t> above(node.higher.begin() + hi * words_,
+                                     node.higher.begin() + (hi + 1) * words_);
+    above[static_cast<std::size_t>(hi / 64)] |= std::uint64_t{1} << (hi % 64);
+    for (int x = 0; x < n_; ++x) {
+      if (x != lo && !is_higher(node, lo, x)) continue;
+      for (int w = 0; w < words_; ++w)
+        node.higher[static_cast<std::size_t>(x * words_ + w)] |= above[static_cast<std::size_t>(w)];
+    }
+  }
+
+  // Replans `lo`, then every robot below it that now conflicts with one above it, in topological
+  // order (a robot's rank, the size of its closure, grows strictly along the order).
+  bool update_plan(Node& node, int lo) {
+    std::vector<int> list;
+    for (int x = 0; x < n_; ++x)
+      if (x == lo || is_higher(node, lo, x)) list.push_back(x);
+    std::vector<int> ranks(static_cast<std::size_t>(n_));
+    for (const int x : list) ranks[static_cast<std::size_t>(x)] = rank(node, x);
+    std::stable_sort(list.begin(), list.end(), [&](int a, int b) {
+      return ranks[static_cast<std::size_t>(a)] < ranks[static_cast<std::size_t>(b)];
+    });
+    for (const int x : list) {
+      if (x != lo) {
+        bool collides = false;
+        for (int j = 0; j < n_ && !collides; ++j)
+          collides =
+              is_higher(node, j, x) && paths_conflict(node.paths[static_cast<std::size_t>(x)],
+                                                      node.paths[static_cast<std::size_t>(j)]);
+        if (!collides) continue;
+      }
+      if (!replan(node, x, /*root=*/false)) return false;
+    }
+    return true;
+  }
+
+  // Plans robot i against the robots above it (hard) and those of no relation (soft); at the
+  // root, against the robots planned before it (soft).
+  bool replan(Node& node, int i, bool root) {
+    hard_.clear();
+    soft_.clear();
+    for (int j = 0; j < n_; ++j) {
+      if (j == i) continue;
+      const Path* p = &node.paths[static_cast<std::size_t>(j)];
+      if (root) {
+        if (j < i) soft_.add(j, p);
+      } else if (is_higher(node, j, i)) {
+        hard_.add(j, p);
+      } else if (!is_higher(node, i, j)) {
+        soft_.add(j, p);
+      }
+    }
+    ++result_.low_level_calls;
+    Path path = astar_.find_path(problem_.starts[static_cast<std::size_t>(i)],
+                                 problem_.goals[static_cast<std::size_t>(i)], hard_, soft_, window_,
+                                 &clock_, budget_.time_limit_s);
+    if (path.empty()) return false;
+    Path& slot = node.paths[static_cast<std::size_t>(i)];
+    node.cost += path_cost(path) - (slot.empty() ? 0 : path_cost(slot));
+    slot = std::move(path);
+    return true;
+  }
+
+  int last_time(const Path& a, const Path& b) const {
+    const int t = static_cast<int>(std::max(a.size(), b.size())) - 1;
+    return window_ == SpaceTimeAStar::kNoWindow ? t : std::min(t, window_);
+  }
+
+  bool paths_conflict(const Path& a, const Path& b) const {
+    const int end = last_time(a, b);
+    for (int t = 0; t <= end; ++t) {
+      const Cell ca = at_time(a, t), cb = at_time(b, t);
+      if (ca == cb) return true;
+      if (t > 0 && ca == at_time(b, t - 1) && cb == at_time(a, t - 1)) return true;
+    }
+    return false;
+  }
+
+  // The earliest vertex or swap conflict (within the window), by a sweep over time.
+  std::optional<std::pair<int, int>> first_conflict(const Node& node) {
+    int longest = 0;
+    for (const Path& p : node.paths) longest = std::max(longest, static_cast<int>(p.size()) - 1);
+    const int end = window_ == SpaceTimeAStar::kNoWindow ? longest : std::min(longest, window_);
+    const std::int64_t base = next_stamp_;
+    next_stamp_ += end + 2;
+    for (int t = 0; t <= end; ++t) {
+      auto& stamp = stamp_[static_cast<std::size_t>(t & 1)];
+      auto& agent = agent_[static_cast<std::size_t>(t & 1)];
+      const auto& prev_stamp = stamp_[static_cast<std::size_t>((t + 1) & 1)];
+      const auto& prev_agent = agent_[static_cast<std::size_t>((t + 1) & 1)];
+      for (int i = 0; i < n_; ++i) {
+        const Path& p = node.paths[static_cast<std::size_t>(i)];
+        const Cell c = at_time(p, t);
+        const auto ci = static_cast<std::size_t>(c);
+        if (stamp[ci] == base + t) return std::pair{agent[ci], i};
+        stamp[ci] = base + t;
+        agent[ci] = i;
+        if (t == 0) continue;
+        const Cell from = at_time(p, t - 1);
+        if (from == c || prev_stamp[ci] != base + t - 1) continue;
+        const int k = prev_agent[ci];  // at c before; a swap if it is at `from` now
+        if (at_time(node.paths[static_cast<std::size_t>(k)], t) == from) return std::pair{k, i};
+      }
+    }
+    return std::nullopt;
+  }
+
+  const PlanningProblem& problem_;
+  Budget budget_;
+  int n_, words_, window_;
+  SpaceTimeAStar astar_;
+  ReservationTable hard_, soft_;
+  Stopwatch clock_;
+  BudgetTracker tracker_;
+  std::vector<std::vector<std::int64_t>> stamp_;  // [t % 2][cell]: time stamp of the entry
+  std::vector<std::vector<int>> agent_;           // [t % 2][cell]: robot there
+  std::int64_t next_stamp_ = 0;
+  PlanResult result_;
+};
+
+}  // namespace
+
+PlanResult solve_pbs(const PlanningProblem& problem, const Budget& budget,
+                     const PbsOptions& options) {
+  PbsSearch search(problem, budget, options);
+  return search.run();
+}
+
+}  // namespace m2m

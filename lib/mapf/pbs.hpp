@@ -1,0 +1,29 @@
+#pragma once
+// Priority-Based Search (Ma, Harabor, Stuckey, Li, Koenig, AAAI 2019), the paper's path finder
+// (paper §IV-D, DESIGN.md §2 "Path finding"). A depth-first search over partial priority orders:
+// the root plans every robot alone (shortest paths, ties broken by fewest conflicts with the
+// robots planned before); a node's first conflict (earliest time; vertex or swap) between robots a
+// and b gives two children, one adding a > b and one b > a to the priority order. A child replans
+// the newly lower robot and then, in topological order, every robot below it whose path conflicts
+// with a robot of higher priority, each against the paths of all its higher-priority robots (the
+// space-time A* of space_time_astar.hpp). A child whose replanning fails is dropped; of the two
+// children the cheaper (sum of costs) is explored first. The search ends at the first
+// conflict-free node, or fails when the tree is exhausted or the budget ends (nodes expanded,
+// wall time).
+//
+// Windowed mode (RHCR, Li et al. AAAI 2021): with window w > 0 only conflicts at times <= w are
+// resolved and the low level ignores other robots after w; paths still reach the goals, and the
+// plan is collision-free for the first w ticks (PlanResult::valid_for = w).
+#include "mapf/planner.hpp"
+#include "util/budget.hpp"
+
+namespace m2m {
+
+struct PbsOptions {
+  int window = 0;  // 0: full paths
+};
+
+PlanResult solve_pbs(const PlanningProblem& problem, const Budget& budget,
+                     const PbsOptions& options = {});
+
+}  // namespace m2m

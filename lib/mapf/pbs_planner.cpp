@@ -1,0 +1,56 @@
+#include "mapf/pbs_planner.hpp"
+
+#include <limits>
+
+namespace m2m {
+
+PbsParams read_pbs_params(ParamReader& reader) {
+  PbsParams p;
+  // Only when present: ParamReader::read(Budget) throws yaml-cpp's InvalidNode for a key missing
+  // from a non-empty mapping (the plugin's echo then records the default budget).
+  if (reader.has("budget")) reader.read("budget", p.budget);
+  reader.read("window", p.window, 0, 1000000);
+  reader.read("replan_every", p.replan_every, 1, 1000000);
+  if (p.window > 0 && p.replan_every > p.window)
+    reader.fail("replan_every", std::string("expected at most window (") +
+                                    std::to_string(p.window) +
+                                    ") so that every executed tick is collision-free, got " +
+                                    std::to_string(p.replan_every));
+  return p;
+}
+
+namespace {
+
+nlohmann::json default_echo(const PbsParams& p) {
+  nlohmann::json j;
+  j["budget"] = {{"iterations", p.budget.iterations},
+                 {"time_limit_s", p.budget.time_limit_s == std::numeric_limits<double>::infinity()
+                                      ? nlohmann::json(nullptr)
+                                      : nlohmann::json(p.budget.time_limit_s)}};
+  j["window"] = p.window;
+  j["replan_every"] = p.replan_every;
+  return j;
+}
+
+}  // namespace
+
+PbsPlanner::PbsPlanner(PbsParams params, nlohmann::json echo)
+    : params_(params), echo_(echo.is_null() ? default_echo(params_) : std::move(echo)) {}
+
+PlanResult PbsPlanner::plan(const PlanningProblem& problem, const Budget& budget) {
+  return solve_pbs(problem, budget, PbsOptions{params_.window});
+}
+
+void register_pbs_planner(PlannerRegistry& registry) {
+  registry.add({"pbs",
+                "Priority-Based Search (Ma et al. 2019), space-time A* low level; optional RHCR "
+                "window (window, replan_every)",
+                [](ParamReader& reader) -> std::unique_ptr<Planner> {
+                  const PbsParams p = read_pbs_params(reader);
+                  nlohmann::json echo = reader.echo();
+                  if (!echo.contains("budget")) echo["budget"] = default_echo(p)["budget"];
+                  return std::make_unique<PbsPlanner>(p, std::move(echo));
+                }});
+}
+
+}  // namespace m2m
