@@ -1,0 +1,72 @@
+#include "alloc/one_to_one.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace m2m {
+
+OneToOneProblem convert_one_to_one(const AllocationProblem& problem) {
+  OneToOneProblem out;
+  out.dist = problem.dist;
+  for (const RobotView& r : problem.robots) {
+    const int committed = r.committed_task != kNoTask ? 1 : 0;
+    out.robots.push_back(
+        {r.sequence_end, problem.now + r.ready_in, std::max(0, problem.beta - committed)});
+  }
+
+  Cell cells = problem.grid ? problem.grid->size() : 0;
+  for (const auto& set : problem.cell_sets)
+    if (!set.empty()) cells = std::max(cells, set.back() + 1);
+  std::vector<char> used(static_cast<std::size_t>(cells), 0);
+
+  std::vector<std::size_t> order(problem.tasks.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return problem.tasks[a].id < problem.tasks[b].id;
+  });
+
+  const DistanceTable& dist = *problem.dist;
+  std::vector<Cell> starts, destinations;
+  for (const std::size_t n : order) {
+    const FreeTaskView& task = problem.tasks[n];
+    starts.clear();
+    destinations.clear();
+    for (const Cell s : problem.cell_sets[static_cast<std::size_t>(task.start_set)])
+      if (!used[static_cast<std::size_t>(s)]) starts.push_back(s);
+    for (const Cell d : problem.cell_sets[static_cast<std::size_t>(task.destination_set)])
+      if (!used[static_cast<std::size_t>(d)]) destinations.push_back(d);
+    // Destinations outside, so the inner loop reads one distance row; ties are then broken
+    // explicitly to the lowest start, then the lowest destination. Unreachable pairs never win.
+    int best = DistanceTable::kUnreachable;
+    Cell best_s = kNoCell, best_d = kNoCell;
+    for (const Cell d : destinations)
+      for (const Cell s : starts) {
+        if (s == d) continue;
+        const int cost = dist(s, d);
+        if (cost < best ||
+            (cost == best && best_s != kNoCell && (s < best_s || (s == best_s && d < best_d)))) {
+          best = cost;
+          best_s = s;
+          best_d = d;
+        }
+      }
+    if (best_s == kNoCell) continue;  // no valid pair: the task waits
+    used[static_cast<std::size_t>(best_s)] = 1;
+    used[static_cast<std::size_t>(best_d)] = 1;
+    out.tasks.push_back({task.id, best_s, best_d, task.release_tick});
+  }
+  return out;
+}
+
+Allocation to_allocation(const OneToOneProblem& problem, const Sequences& sequences) {
+  Allocation out;
+  out.sequences.resize(sequences.size());
+  for (std::size_t r = 0; r < sequences.size(); ++r)
+    for (const int k : sequences[r]) {
+      const OneToOneTask& t = problem.tasks[static_cast<std::size_t>(k)];
+      out.sequences[r].push_back({t.id, t.start, t.destination});
+    }
+  return out;
+}
+
+}  // namespace m2m
