@@ -42,15 +42,7 @@ void register_baseline_allocators(AllocatorRegistry& registry) {
                   LnsPbsParams p;
                   reader.read("beta", p.beta, 1, 100);
                   reader.read("remove", p.remove, 1, 1000);
-                  // ParamReader::read(Budget) throws YAML::InvalidNode when the mapping lacks
-                  // the key (it reads the child of a zombie node), so the default is echoed
-                  // here; reading unconditionally is right once that is fixed.
-                  if (reader.has("budget")) {
-                    reader.read("budget", p.budget);
-                  } else {
-                    reader.accept("budget", {{"iterations", p.budget.iterations},
-                                             {"time_limit_s", p.budget.time_limit_s}});
-                  }
+                  reader.read("budget", p.budget);
                   return std::make_unique<LnsPbsAllocator>(p, reader.echo());
                 }});
   registry.add({"central",

@@ -6,9 +6,7 @@ namespace m2m {
 
 PbsParams read_pbs_params(ParamReader& reader) {
   PbsParams p;
-  // Only when present: ParamReader::read(Budget) throws yaml-cpp's InvalidNode for a key missing
-  // from a non-empty mapping (the plugin's echo then records the default budget).
-  if (reader.has("budget")) reader.read("budget", p.budget);
+  reader.read("budget", p.budget);
   reader.read("window", p.window, 0, 1000000);
   reader.read("replan_every", p.replan_every, 1, 1000000);
   if (p.window > 0 && p.replan_every > p.window)
