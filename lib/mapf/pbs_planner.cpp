@@ -45,9 +45,7 @@ void register_pbs_planner(PlannerRegistry& registry) {
                 "window (window, replan_every)",
                 [](ParamReader& reader) -> std::unique_ptr<Planner> {
                   const PbsParams p = read_pbs_params(reader);
-                  nlohmann::json echo = reader.echo();
-                  if (!echo.contains("budget")) echo["budget"] = default_echo(p)["budget"];
-                  return std::make_unique<PbsPlanner>(p, std::move(echo));
+                  return std::make_unique<PbsPlanner>(p, reader.echo());
                 }});
 }
 

@@ -1,0 +1,79 @@
+#include "alloc/m2m_allocator.hpp"
+
+#include <memory>
+
+#include "alloc/m2m_greedy.hpp"
+
+namespace m2m {
+
+M2mParams read_m2m_params(ParamReader& reader, bool wsku) {
+  M2mParams p;
+  p.wsku = wsku;
+  reader.read("beta", p.beta, 1, 1000);
+  reader.read("remove", p.lns.remove, 1, 1000000);
+  reader.read("w1", p.lns.w1, 0.0, 1e9);
+  reader.read("w2", p.lns.w2, 0.0, 1e9);
+  reader.read("t0", p.lns.t0, 1e-300, 1e300);
+  reader.read("alpha", p.lns.alpha, 0.0, 1.0);
+  reader.read("unallocated_penalty", p.lns.unallocated_penalty, 0.0, 1e12);
+  reader.read("budget", p.budget);
+  if (wsku) {
+    reader.read("w_b", p.w_b, 0.0, 1e9);
+    reader.read("w_s", p.w_s, 0.0, 1e9);
+  }
+  return p;
+}
+
+CostWeights cost_weights(const M2mParams& params) {
+  if (!params.wsku) return {1.0, 0.0, false};
+  return {params.w_b, params.w_s, true};
+}
+
+Allocation allocate_m2m(const AllocationProblem& problem, const M2mParams& params,
+                        const Budget& budget, Rng& rng) {
+  const CostModel model(problem, cost_weights(params));
+  const GreedyContext context(model);
+  const LnsResult r = run_m2m_lns(context, params.lns, budget, rng);
+  Allocation out = to_allocation(problem, r.plan);
+  out.iterations = r.iterations;
+  out.seconds = r.seconds;
+  return out;
+}
+
+namespace {
+
+class M2mAllocator : public Allocator {
+ public:
+  M2mAllocator(M2mParams params, nlohmann::json echo) : params_(params), echo_(std::move(echo)) {}
+  Allocation allocate(const AllocationProblem& problem, const Budget& budget, Rng& rng) override {
+    return allocate_m2m(problem, params_, budget, rng);
+  }
+  Budget budget() const override { return params_.budget; }
+  nlohmann::json params() const override { return echo_; }
+  bool needs_sku_index() const override { return params_.wsku; }
+  int beta() const override { return params_.beta; }
+
+ private:
+  M2mParams params_;
+  nlohmann::json echo_;
+};
+
+std::unique_ptr<Allocator> make(ParamReader& reader, bool wsku) {
+  const M2mParams p = read_m2m_params(reader, wsku);
+  return std::make_unique<M2mAllocator>(p, reader.echo());
+}
+
+}  // namespace
+
+void register_m2m_allocators(AllocatorRegistry& registry) {
+  registry.add({"m2m",
+                "M2M (paper IV-A,B): decomposed greedy A_initial + LNS (Shaw removal, greedy "
+                "repair, simulated annealing) on travel cost",
+                [](ParamReader& r) { return make(r, false); }});
+  registry.add({"m2m-wsku",
+                "M2M-wSKU (paper IV-C): M2M with the SKU-distribution cost term (pick clustered "
+                "items, store away from twins)",
+                [](ParamReader& r) { return make(r, true); }});
+}
+
+}  // namespace m2m

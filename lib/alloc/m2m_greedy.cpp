@@ -1,0 +1,393 @@
+#include "alloc/m2m_greedy.hpp"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+
+namespace m2m {
+
+namespace {
+
+// Destinations kept per (class, start) slot between rescans (16: fewest instructions at
+// M = N = 150 on 27x50 among 4, 8, 16, 32, measured with callgrind).
+constexpr int kSlotDestinations = 16;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Candidate {
+  double cost;
+  Cell q;
+};
+
+bool lex_less(const Candidate& a, const Candidate& b) {
+  return a.cost < b.cost || (a.cost == b.cost && a.q < b.q);
+}
+
+}  // namespace
+
+struct GreedyContext::Impl {
+  struct DestClass {
+    const std::vector<Cell>* cells = nullptr;
+    std::vector<int> term;  // destination_term per cell of `cells`
+  };
+  struct Slot {
+    int dclass = 0;
+    Cell p = kNoCell;
+    int pidx = 0;
+    int start_term = 0;
+  };
+  struct TaskAt {
+    int n;
+    int slot;
+  };
+  int grid_size = 0;
+  std::vector<DestClass> classes;
+  std::vector<Slot> slots;
+  std::vector<Cell> starts;                   // distinct start cells, ascending (pidx order)
+  std::vector<std::vector<TaskAt>> tasks_at;  // per pidx, ascending n
+  std::vector<std::vector<int>> task_starts;  // per task, its pidx
+  std::vector<int> allocatable;               // tasks with both sets non-empty
+};
+
+GreedyContext::GreedyContext(const CostModel& model)
+    : model_(&model), impl_(std::make_unique<Impl>()) {
+  const AllocationProblem& problem = model.problem();
+  Impl& c = *impl_;
+  Cell max_cell = 0;
+  for (const auto& set : problem.cell_sets)
+    if (!set.empty()) max_cell = std::max(max_cell, set.back());
+  for (const auto& r : problem.robots) max_cell = std::max({max_cell, r.cell, r.sequence_end});
+  c.grid_size = problem.grid ? std::max(problem.grid->size(), max_cell + 1) : max_cell + 1;
+
+  const std::size_t n_tasks = problem.tasks.size();
+  std::vector<int> pidx_of(static_cast<std::size_t>(c.grid_size), -1);
+  for (std::size_t n = 0; n < n_tasks; ++n) {
+    const FreeTaskView& t = problem.tasks[n];
+    if (problem.cell_sets[static_cast<std::size_t>(t.destination_set)].empty()) continue;
+    for (const Cell p : problem.cell_sets[static_cast<std::size_t>(t.start_set)])
+      pidx_of[static_cast<std::size_t>(p)] = 0;
+  }
+  for (Cell p = 0; p < c.grid_size; ++p)
+    if (pidx_of[static_cast<std::size_t>(p)] == 0) {
+      pidx_of[static_cast<std::size_t>(p)] = static_cast<int>(c.starts.size());
+      c.starts.push_back(p);
+    }
+  c.tasks_at.resize(c.starts.size());
+  c.task_starts.resize(n_tasks);
+
+  const bool sku = model.weights().use_sku;
+  std::unordered_map<std::int64_t, int> class_of, slot_of;
+  for (std::size_t n = 0; n < n_tasks; ++n) {
+    const FreeTaskView& t = problem.tasks[n];
+    const auto& starts = problem.cell_sets[static_cast<std::size_t>(t.start_set)];
+    const auto& dests = problem.cell_sets[static_cast<std::size_t>(t.destination_set)];
+    if (starts.empty() || dests.empty()) continue;
+    // The SKU terms depend on the task's type and SKU; plain costs only on the set.
+    const std::int64_t key =
+        sku ? (std::int64_t{t.destination_set} * 2 + (t.type == TaskType::Inbound)) * 1000003 +
+                  t.sku + 1
+            : std::int64_t{t.destination_set};
+    const auto [it, fresh] = class_of.try_emplace(key, static_cast<int>(c.classes.size()));
+    if (fresh) {
+      Impl::DestClass dc;
+      dc.cells = &dests;
+      dc.term.resize(dests.size(), 0);
+      if (sku)
+        for (std::size_t i = 0; i < dests.size(); ++i)
+          dc.term[i] = model.destination_term(static_cast<int>(n), dests[i]);
+      c.classes.push_back(std::move(dc));
+    }
+    const int dclass = it->second;
+    c.allocatable.push_back(static_cast<int>(n));
+    for (const Cell p : starts) {
+      const int pidx = pidx_of[static_cast<std::size_t>(p)];
+      const std::int64_t skey = std::int64_t{dclass} * (c.grid_size + 1) + p;
+      const auto [sit, sfresh] = slot_of.try_emplace(skey, static_cast<int>(c.slots.size()));
+      if (sfresh) c.slots.push_back({dclass, p, pidx, model.start_term(static_cast<int>(n), p)});
+      c.tasks_at[static_cast<std::size_t>(pidx)].push_back({static_cast<int>(n), sit->second});
+      c.task_starts[n].push_back(pidx);
+    }
+  }
+}
+
+GreedyContext::~GreedyContext() = default;
+
+namespace {
+
+// One greedy run over a partial plan.
+class GreedyRun {
+ public:
+  GreedyRun(const GreedyContext& context, Plan& plan)
+      : model_(context.model()),
+        problem_(model_.problem()),
+        c_(context.impl()),
+        plan_(plan),
+        used_(static_cast<std::size_t>(c_.grid_size), 0),
+        done_(problem_.tasks.size(), 0),
+        robots_(problem_.robots.size()) {
+    plan_.steps.resize(problem_.robots.size());
+    for (std::size_t m = 0; m < robots_.size(); ++m) {
+      robots_[m].end = plan_end(problem_, plan_, m);
+      robots_[m].count = static_cast<int>(plan_.steps[m].size()) +
+                         (problem_.robots[m].committed_task != kNoTask ? 1 : 0);
+      for (const Step& s : plan_.steps[m]) {
+        done_[static_cast<std::size_t>(s.task)] = 1;
+        used_[static_cast<std::size_t>(s.start)] = 1;
+        used_[static_cast<std::size_t>(s.destination)] = 1;
+      }
+    }
+  }
+
+  void run() {
+    bool any = false;
+    for (const int n : c_.allocatable) any = any || !done_[static_cast<std::size_t>(n)];
+    if (!any) return;
+    // Only the start cells and slots of open tasks take part (a repair has few open tasks).
+    // Local start indices follow increasing cells, as the tie-breaking needs.
+    local_.assign(c_.starts.size(), -1);
+    std::vector<char> slot_on(c_.slots.size(), 0);
+    for (const int n : c_.allocatable) {
+      if (done_[static_cast<std::size_t>(n)]) continue;
+      for (const int pidx : c_.task_starts[static_cast<std::size_t>(n)])
+        if (local_[static_cast<std::size_t>(pidx)] < 0) {
+          local_[static_cast<std::size_t>(pidx)] = 0;
+          active_.push_back(pidx);
+        }
+    }
+    std::sort(active_.begin(), active_.end());
+    for (std::size_t i = 0; i < active_.size(); ++i) {
+      local_[static_cast<std::size_t>(active_[i])] = static_cast<int>(i);
+      for (const auto& ta : c_.tasks_at[static_cast<std::size_t>(active_[i])])
+        if (!done_[static_cast<std::size_t>(ta.n)] && !slot_on[static_cast<std::size_t>(ta.slot)]) {
+          slot_on[static_cast<std::size_t>(ta.slot)] = 1;
+          active_slots_.push_back(ta.slot);
+        }
+    }
+    slots_.resize(c_.slots.size());
+    for (const int k : active_slots_) refresh_slot(k);
+    const std::size_t n_starts = active_.size();
+    best_cost_.resize(static_cast<Eigen::Index>(n_starts));
+    best_task_.resize(n_starts);
+    best_slot_.resize(n_starts);
+    for (std::size_t i = 0; i < n_starts; ++i) refresh_start(static_cast<int>(i));
+    c_as_.resize(static_cast<Eigen::Index>(n_starts), static_cast<Eigen::Index>(robots_.size()));
+    for (std::size_t m = 0; m < robots_.size(); ++m) {
+      if (robots_[m].count >= problem_.beta) continue;
+      fill_column(static_cast<int>(m));
+      queue(static_cast<int>(m));
+    }
+    std::make_heap(global_.begin(), global_.end(), after);
+    while (!global_.empty()) {
+      std::pop_heap(global_.begin(), global_.end(), after);
+      const Key k = global_.back();
+      global_.pop_back();
+      Robot& r = robots_[static_cast<std::size_t>(k.m)];
+      if (k.stamp != r.stamp) continue;
+      if (done_[static_cast<std::size_t>(k.n)] || used_[static_cast<std::size_t>(k.p)] ||
+          used_[static_cast<std::size_t>(k.q)]) {
+        requeue(k.m);  // a stale lower bound: recompute
+        continue;
+      }
+      commit(k);
+    }
+  }
+
+ private:
+  struct Key {
+    double cost;
+    int m, n;
+    Cell p, q;
+    std::uint32_t stamp;
+  };
+  struct Robot {
+    Cell end = kNoCell;
+    int count = 0;
+    std::uint32_t stamp = 0;
+  };
+  struct SlotState {
+    std::array<Candidate, kSlotDestinations> best;
+    std::uint8_t len = 0, head = 0;
+    bool complete = false;
+    bool valid = false;  // best[head] is an unused destination
+  };
+
+  // "a after b" in (cost, m, n, p, q) order: the heap's comparator, so the top is the minimum.
+  static bool after(const Key& a, const Key& b) {
+    if (a.cost != b.cost) return a.cost > b.cost;
+    if (a.m != b.m) return a.m > b.m;
+    if (a.n != b.n) return a.n > b.n;
+    if (a.p != b.p) return a.p > b.p;
+    return a.q > b.q;
+  }
+
+  bool used(Cell c) const { return used_[static_cast<std::size_t>(c)]; }
+
+  // Moves a slot's head to its cheapest unused destination by (service cost, q).
+  void refresh_slot(int slot) {
+    SlotState& s = slots_[static_cast<std::size_t>(slot)];
+    for (;;) {
+      while (s.head < s.len && used(s.best[s.head].q)) ++s.head;
+      if (s.head < s.len) {
+        s.valid = true;
+        return;
+      }
+      if (s.complete) {
+        s.valid = false;
+        return;
+      }
+      rescan(slot, s);
+    }
+  }
+
+  void rescan(int slot, SlotState& s) {
+    const GreedyContext::Impl::Slot& info = c_.slots[static_cast<std::size_t>(slot)];
+    const auto& dc = c_.classes[static_cast<std::size_t>(info.dclass)];
+    const std::vector<Cell>& cells = *dc.cells;
+    s.len = 0;
+    s.head = 0;
+    std::size_t valid = 0;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const Cell q = cells[i];
+      if (q == info.p || used(q)) continue;
+      ++valid;
+      const Candidate cand{model_.service_from(model_.d(q, info.p), info.start_term + dc.term[i]),
+                           q};
+      if (s.len == kSlotDestinations && !lex_less(cand, s.best[s.len - 1])) continue;
+      int k = s.len < kSlotDestinations ? s.len++ : s.len - 1;
+      while (k > 0 && lex_less(cand, s.best[static_cast<std::size_t>(k - 1)])) {
+        s.best[static_cast<std::size_t>(k)] = s.best[static_cast<std::size_t>(k - 1)];
+        --k;
+      }
+      s.best[static_cast<std::size_t>(k)] = cand;
+    }
+    s.complete = valid <= static_cast<std::size_t>(kSlotDestinations);
+  }
+
+  // Start cell i: the least (service cost, task) over the open tasks that may start there.
+  void refresh_start(int i) {
+    const auto ii = static_cast<std::size_t>(i);
+    best_cost_[i] = kInf;
+    best_task_[ii] = -1;
+    const auto pidx = static_cast<std::size_t>(active_[ii]);
+    if (used(c_.starts[pidx])) return;
+    for (const auto& ta : c_.tasks_at[pidx]) {  // ascending n: the first strict minimum wins ties
+      if (done_[static_cast<std::size_t>(ta.n)]) continue;
+      const SlotState& s = slots_[static_cast<std::size_t>(ta.slot)];
+      if (!s.valid) continue;
+      if (s.best[s.head].cost < best_cost_[i]) {
+        best_cost_[i] = s.best[s.head].cost;
+        best_task_[ii] = ta.n;
+        best_slot_[ii] = ta.slot;
+      }
+    }
+  }
+
+  // C_AS[:, m] from robot m's sequence end.
+  void fill_column(int m) {
+    const Cell end = robots_[static_cast<std::size_t>(m)].end;
+    auto col = c_as_.col(m);
+    for (std::size_t i = 0; i < active_.size(); ++i)
+      col[static_cast<Eigen::Index>(i)] =
+          model_.approach_from(model_.d(c_.starts[static_cast<std::size_t>(active_[i])], end));
+  }
+
+  // Pushes robot m's best quadruple, the lexicographically least (cost, n, p) over start
+  // cells, unheaped; false if it has none.
+  bool queue(int m) {
+    Robot& r = robots_[static_cast<std::size_t>(m)];
+    ++r.stamp;
+    if (active_.empty()) return false;
+    // Vectorised C_AS[:, m] + best[:] and its minimum; then one scan for the lowest start cell
+    // among the lowest task at that cost (ties: lower n, then lower p).
+    total_ = c_as_.col(m) + best_cost_;
+    const double best = total_.minCoeff();
+    int bi = -1;
+    for (Eigen::Index i = 0; i < total_.size(); ++i)
+      if (total_[i] == best && (bi < 0 || best_task_[static_cast<std::size_t>(i)] <
+                                              best_task_[static_cast<std::size_t>(bi)]))
+        bi = static_cast<int>(i);
+    if (bi < 0 || best == kInf) return false;
+    const auto bu = static_cast<std::size_t>(bi);
+    const SlotState& s = slots_[static_cast<std::size_t>(best_slot_[bu])];
+    global_.push_back({best, m, best_task_[bu], c_.starts[static_cast<std::size_t>(active_[bu])],
+                       s.best[s.head].q, r.stamp});
+    return true;
+  }
+
+  void requeue(int m) {
+    if (queue(m)) std::push_heap(global_.begin(), global_.end(), after);
+  }
+
+  void commit(const Key& k) {
+    plan_.steps[static_cast<std::size_t>(k.m)].push_back({k.n, k.p, k.q});
+    done_[static_cast<std::size_t>(k.n)] = 1;
+    used_[static_cast<std::size_t>(k.p)] = 1;
+    used_[static_cast<std::size_t>(k.q)] = 1;
+    // Only start cells that lost a task, a cell, or a slot destination change their best.
+    dirty_.clear();
+    for (const int pidx : c_.task_starts[static_cast<std::size_t>(k.n)])
+      dirty_.push_back(local_[static_cast<std::size_t>(pidx)]);
+    for (const int slot : active_slots_) {
+      SlotState& st = slots_[static_cast<std::size_t>(slot)];
+      if (st.valid && used(st.best[st.head].q)) {
+        refresh_slot(slot);
+        dirty_.push_back(
+            local_[static_cast<std::size_t>(c_.slots[static_cast<std::size_t>(slot)].pidx)]);
+      }
+    }
+    // k.q may itself be a start cell of some open task.
+    const auto q_at = std::lower_bound(c_.starts.begin(), c_.starts.end(), k.q);
+    if (q_at != c_.starts.end() && *q_at == k.q) {
+      const int i = local_[static_cast<std::size_t>(q_at - c_.starts.begin())];
+      if (i >= 0) dirty_.push_back(i);
+    }
+    for (const int i : dirty_) refresh_start(i);
+
+    Robot& r = robots_[static_cast<std::size_t>(k.m)];
+    r.end = k.q;
+    ++r.count;
+    if (r.count >= problem_.beta) {
+      ++r.stamp;
+      return;
+    }
+    fill_column(k.m);
+    requeue(k.m);
+  }
+
+  const CostModel& model_;
+  const AllocationProblem& problem_;
+  const GreedyContext::Impl& c_;
+  Plan& plan_;
+  std::vector<char> used_, done_;
+  std::vector<SlotState> slots_;
+  std::vector<Robot> robots_;
+  Eigen::ArrayXd best_cost_;  // per start cell
+  std::vector<int> best_task_, best_slot_;
+  Eigen::ArrayXXd c_as_;  // start cells x robots
+  Eigen::ArrayXd total_;  // scratch: C_AS[:, m] + best
+  std::vector<int> dirty_;
+  std::vector<int> local_;         // start index -> local index among active_, or -1
+  std::vector<int> active_;        // start indices of open tasks, ascending
+  std::vector<int> active_slots_;  // slots of open tasks
+  std::vector<Key> global_;
+};
+
+}  // namespace
+
+void greedy_fill(const GreedyContext& context, Plan& plan) { GreedyRun(context, plan).run(); }
+
+Plan initial_plan(const GreedyContext& context) {
+  Plan plan;
+  greedy_fill(context, plan);
+  return plan;
+}
+
+Allocation initial_allocation(const AllocationProblem& problem, const CostWeights& weights) {
+  const CostModel model(problem, weights);
+  const GreedyContext context(model);
+  return to_allocation(problem, initial_plan(context));
+}
+
+}  // namespace m2m

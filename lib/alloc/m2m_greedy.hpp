@@ -1,0 +1,61 @@
+#pragma once
+// A_initial and the M2M repair operator (paper §IV-A, §IV-B "M2M Repair"; DESIGN.md §2): starting
+// from a partial plan, repeatedly commit the globally cheapest valid (robot m, task n, start p,
+// destination q) with cost C_AS[m, p] + C_SD[p, q] (m2m_cost.hpp), mask n, p and q, move m's
+// sequence end to q, and stop when no valid quadruple is left. A robot is full at beta tasks,
+// its committed task included. p and q must be distinct and unused by the plan.
+//
+// Tie-breaking (deterministic, shared with the literal reference in tests/m2m_reference.hpp):
+// lowest cost, then lowest robot index, then lowest task index (position in problem.tasks),
+// then lowest start cell, then lowest destination cell.
+//
+// The 4-D tensor is never built. What is kept (and only what a commit changes is updated):
+//  - per slot (destination class, start p) the K best destinations by (service cost, q), found by
+//    one scan of the class's destination set and refilled by a rescan once all K are used. The
+//    service cost C_SD[p, q] + terms does not depend on the robot, so a slot is shared by all
+//    robots and all tasks of the class (class = destination set, plus type and SKU for wSKU);
+//  - per start cell p its best (service cost, task) over the open tasks that may start at p
+//    (+inf once p is used): the robot-independent half of every quadruple through p;
+//  - C_AS as a dense Eigen array (start cells x robots), a column recomputed when its robot's
+//    sequence end moves; a robot's best quadruple is then one pass over the start cells,
+//    min over p of C_AS[p, m] + best[p] (lexicographic on (cost, task, p));
+//  - a global heap of robots keyed by their best; a key whose task, p or q got used is a lower
+//    bound (values only grow as cells are masked), so it is recomputed when it reaches the top
+//    (lazy invalidation) and the first valid top is the exact global minimum.
+#include <memory>
+#include <vector>
+
+#include "alloc/allocation_problem.hpp"
+#include "alloc/m2m_cost.hpp"
+
+namespace m2m {
+
+// The robot-independent part of the greedy, built once per allocation call and reused by every
+// repair of the LNS: destination classes, their SKU terms, and the start slots of every task.
+class GreedyContext {
+ public:
+  explicit GreedyContext(const CostModel& model);
+  ~GreedyContext();
+  GreedyContext(const GreedyContext&) = delete;
+  GreedyContext& operator=(const GreedyContext&) = delete;
+
+  const CostModel& model() const { return *model_; }
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  const CostModel* model_;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Extends `plan` greedily until no valid quadruple is left (A_initial from an empty plan).
+void greedy_fill(const GreedyContext& context, Plan& plan);
+
+// A_initial: the greedy from empty sequences.
+Plan initial_plan(const GreedyContext& context);
+
+// Convenience: A_initial of a problem as an Allocation.
+Allocation initial_allocation(const AllocationProblem& problem, const CostWeights& weights);
+
+}  // namespace m2m
