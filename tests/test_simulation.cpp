@@ -147,3 +147,16 @@ TEST_CASE("The same seed gives the same run", "[sim]") {
   CHECK(a.completed_per_window == b.completed_per_window);
   CHECK(a.planner_failures == b.planner_failures);
 }
+
+TEST_CASE("Every registered allocator runs collision-free with valid allocations", "[sim]") {
+  // run_checked checks inventory conservation, reservations and distinct cells after every tick;
+  // the simulation itself validates every allocation and every executed tick.
+  for (const std::string method : {"central", "lns-pbs", "m2m", "m2m-wsku"}) {
+    for (const std::string map : {"restricted", "open_top"}) {
+      INFO(method << " on " << map);
+      const RunMetrics m = run_checked(map, method, 20, 0.6, 250, 5);
+      CHECK(m.collisions == 0);
+      CHECK(m.tasks_completed > 50);
+    }
+  }
+}
