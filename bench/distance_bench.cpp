@@ -30,8 +30,10 @@ void Lookup(benchmark::State& state, const char* spec) {
   std::vector<m2m::Cell> endpoints = grid.storage;
   endpoints.insert(endpoints.end(), grid.stations.begin(), grid.stations.end());
   for (int i = 0; i < 4096; ++i) {
-    from.push_back(passable[static_cast<std::size_t>(m2m::uniform_int(rng, 0, static_cast<std::int64_t>(passable.size()) - 1))]);
-    to.push_back(endpoints[static_cast<std::size_t>(m2m::uniform_int(rng, 0, static_cast<std::int64_t>(endpoints.size()) - 1))]);
+    from.push_back(passable[static_cast<std::size_t>(
+        m2m::uniform_int(rng, 0, static_cast<std::int64_t>(passable.size()) - 1))]);
+    to.push_back(endpoints[static_cast<std::size_t>(
+        m2m::uniform_int(rng, 0, static_cast<std::int64_t>(endpoints.size()) - 1))]);
   }
   std::size_t i = 0;
   long sum = 0;
@@ -44,8 +46,10 @@ void Lookup(benchmark::State& state, const char* spec) {
 }
 
 BENCHMARK_CAPTURE(BuildEndpointRows, restricted_27x50, "restricted")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BuildEndpointRows, restricted_61x100, "restricted-61x100")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BuildEndpointRows, restricted_125x150, "restricted-125x150")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BuildEndpointRows, restricted_61x100, "restricted-61x100")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BuildEndpointRows, restricted_125x150, "restricted-125x150")
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Lookup, restricted_27x50, "restricted");
 BENCHMARK_CAPTURE(Lookup, restricted_61x100, "restricted-61x100");
 

@@ -81,8 +81,9 @@ void read_sweep(ParamReader& root, ExperimentConfig& c, const AllocatorRegistry&
     c.agents = read_list<int>(r, "agents", [&](const YAML::Node& n, const std::string& p) {
       const auto a = scalar<std::int64_t>(file, n, p, "a robot count");
       if (a < 1 || a > kMaxAgents)
-        throw_input_error(file, yaml_line(n), "'" + p + "': expected a robot count in [1, " +
-                                                  std::to_string(kMaxAgents) + "], got " + n.Scalar());
+        throw_input_error(file, yaml_line(n),
+                          "'" + p + "': expected a robot count in [1, " +
+                              std::to_string(kMaxAgents) + "], got " + n.Scalar());
       return static_cast<int>(a);
     });
   if (r.has("method"))
@@ -90,16 +91,18 @@ void read_sweep(ParamReader& root, ExperimentConfig& c, const AllocatorRegistry&
       const auto name = scalar<std::string>(file, n, p, "a method name");
       if (!allocators.find(name)) {
         const std::string near = nearest_word(name, allocators.names());
-        throw_input_error(file, yaml_line(n), "'" + p + "': unknown method '" + name + "'" +
-                                                  (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+        throw_input_error(file, yaml_line(n),
+                          "'" + p + "': unknown method '" + name + "'" +
+                              (near.empty() ? "" : " (did you mean '" + near + "'?)"));
       }
       return name;
     });
   for (const char* k : {"map", "density", "agents", "method"})
     if (!r.has(k)) r.accept(k, nlohmann::json());
   r.finish();
-  root.accept("sweep", {{"map", c.maps}, {"density", c.densities}, {"agents", c.agents},
-                        {"method", c.methods}});
+  root.accept(
+      "sweep",
+      {{"map", c.maps}, {"density", c.densities}, {"agents", c.agents}, {"method", c.methods}});
 }
 
 void read_tasks(ParamReader& root, ExperimentConfig& c) {
@@ -134,7 +137,8 @@ void read_methods(ParamReader& root, ExperimentConfig& c, const AllocatorRegistr
     echo[m] = allocators.make(m, p, c.file, "methods." + m)->params();
   }
   for (const auto& [name, p] : c.method_params)
-    if (!echo.contains(name)) echo[name] = allocators.make(name, p, c.file, "methods." + name)->params();
+    if (!echo.contains(name))
+      echo[name] = allocators.make(name, p, c.file, "methods." + name)->params();
   root.accept("methods", echo);
 }
 
@@ -143,7 +147,8 @@ void read_planner(ParamReader& root, ExperimentConfig& c, const PlannerRegistry&
   const YAML::Node n = root.child("planner");
   YAML::Node params;
   if (n.IsMap()) {
-    if (!n["name"].IsDefined()) root.fail("planner", "expected a planner name or {name: ..., parameters}");
+    if (!n["name"].IsDefined())
+      root.fail("planner", "expected a planner name or {name: ..., parameters}");
     c.planner = scalar<std::string>(c.file, n["name"], "planner.name", "a planner name");
     params = YAML::Clone(n);
     params.remove("name");
@@ -168,10 +173,10 @@ void check_maps(ExperimentConfig& c) {
     }
     for (const int a : c.agents)
       if (a > static_cast<int>(loaded.grid.homes.size()))
-        throw_input_error(c.file, 0, "'sweep.agents': " + std::to_string(a) +
-                                         " robots do not fit the " +
-                                         std::to_string(loaded.grid.homes.size()) +
-                                         " home cells of map '" + spec + "'");
+        throw_input_error(c.file, 0,
+                          "'sweep.agents': " + std::to_string(a) + " robots do not fit the " +
+                              std::to_string(loaded.grid.homes.size()) + " home cells of map '" +
+                              spec + "'");
   }
 }
 
@@ -192,7 +197,8 @@ ExperimentConfig load_config(const std::string& path, const AllocatorRegistry& a
 }
 
 ExperimentConfig parse_config(const std::string& yaml_text, const std::string& file,
-                              const AllocatorRegistry& allocators, const PlannerRegistry& planners) {
+                              const AllocatorRegistry& allocators,
+                              const PlannerRegistry& planners) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);

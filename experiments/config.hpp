@@ -3,13 +3,13 @@
 // and its expansion into runs (the cartesian product of the sweep lists, seeds innermost).
 // Unknown keys, wrong types and out-of-range values are InputErrors that name the file, the line
 // and the key path, and say what was expected.
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "alloc/allocator.hpp"
 #include "mapf/planner.hpp"

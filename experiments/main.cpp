@@ -1,14 +1,15 @@
 // The `m2m` command (DESIGN.md §4): run, validate, list, map, tables, merge, check, plan.
 // Exit codes: 0 success; 1 a run failed (the others still finish and are written); 2 bad input.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <thread>
-#include <unistd.h>
-
-#include <CLI/CLI.hpp>
 
 #include "alloc/allocator.hpp"
+#include "builtin_registries.hpp"
 #include "config.hpp"
 #include "grid/layouts.hpp"
 #include "grid/map_summary.hpp"
@@ -24,14 +25,7 @@ namespace {
 
 using namespace m2m;
 
-struct Registries {
-  AllocatorRegistry allocators{"method"};
-  PlannerRegistry planners{"planner"};
-  Registries() {
-    register_builtin_allocators(allocators);
-    register_builtin_planners(planners);
-  }
-};
+using Registries = BuiltinRegistries;
 
 int cmd_validate(const Registries& reg, const std::string& path) {
   const ExperimentConfig c = load_config(path, reg.allocators, reg.planners);
@@ -40,8 +34,9 @@ int cmd_validate(const Registries& reg, const std::string& path) {
               c.name.empty() ? "(unnamed)" : c.name.c_str(), runs.size(),
               static_cast<long long>(c.ticks), c.planner.c_str());
   for (const RunSpec& r : runs)
-    std::printf("%4d  map=%s density=%g agents=%d method=%s seed=%llu\n", r.index + 1, r.map.c_str(),
-                r.density, r.agents, r.method.c_str(), static_cast<unsigned long long>(r.seed));
+    std::printf("%4d  map=%s density=%g agents=%d method=%s seed=%llu\n", r.index + 1,
+                r.map.c_str(), r.density, r.agents, r.method.c_str(),
+                static_cast<unsigned long long>(r.seed));
   return 0;
 }
 
@@ -87,8 +82,8 @@ int cmd_run(const Registries& reg, const std::string& path, RunnerOptions option
   const SweepOutcome out = run_sweep(c, options, reg.allocators, reg.planners);
   const std::string written = options.output.empty() ? c.output : options.output;
   std::fprintf(stderr, "%d runs: %d run now, %d already done, %d failed%s%s\n", out.runs_total,
-               out.runs_done, out.runs_skipped, out.runs_failed, written.empty() ? "" : "; results in ",
-               written.c_str());
+               out.runs_done, out.runs_skipped, out.runs_failed,
+               written.empty() ? "" : "; results in ", written.c_str());
   if (out.runs_done + out.runs_skipped < out.runs_total) {
     std::fprintf(stderr, "stopped early: rerun with --resume to finish\n");
     return 1;
@@ -110,7 +105,8 @@ int cmd_merge(const std::vector<std::string>& inputs, const std::string& output)
 }
 
 int cmd_check(const std::string& path, const std::string& baseline, double tolerance) {
-  const CheckReport r = check_against_baseline(read_results(path), read_results(baseline), tolerance);
+  const CheckReport r =
+      check_against_baseline(read_results(path), read_results(baseline), tolerance);
   std::fputs(r.text.c_str(), stdout);
   return r.passed ? 0 : 1;
 }
@@ -134,7 +130,8 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "run every spec of a config and write the results JSON");
   run->add_option("config", config, "experiment config (YAML)")->required();
   run->add_option("-o,--output", ropt.output, "results file (default: the config's output)");
-  run->add_option("-j,--jobs", ropt.jobs, "worker threads (default: all cores)")->check(CLI::Range(1, 256));
+  run->add_option("-j,--jobs", ropt.jobs, "worker threads (default: all cores)")
+      ->check(CLI::Range(1, 256));
   run->add_option("--shard", shard, "run every N-th run starting at K (1-based), e.g. 2/4");
   run->add_flag("--resume", ropt.resume, "skip the runs the results file already holds");
   run->add_flag("--quiet", quiet, "no progress on stderr");
@@ -145,7 +142,8 @@ int main(int argc, char** argv) {
   auto* list = app.add_subcommand("list", "registered allocators and planners");
 
   auto* map = app.add_subcommand("map", "cell counts, reachability and a picture of a map");
-  map->add_option("map", map_spec, "layout name (restricted, open_top, open[-HxW]) or map file")->required();
+  map->add_option("map", map_spec, "layout name (restricted, open_top, open[-HxW]) or map file")
+      ->required();
   map->add_option("--size", size, "layout size HxW, e.g. 61x100");
   map->add_flag("--grid", grid_only, "print the grid rows alone, in the paper's format");
 
@@ -163,7 +161,8 @@ int main(int argc, char** argv) {
   check->add_option("--tolerance", tolerance, "allowed relative drop of mean throughput")
       ->check(CLI::Range(0.0, 1.0));
 
-  auto* plan = app.add_subcommand("plan", "solve a one-shot MAPF instance from a MovingAI .scen file");
+  auto* plan =
+      app.add_subcommand("plan", "solve a one-shot MAPF instance from a MovingAI .scen file");
   plan->add_option("map", map_spec, "map spec or file")->required();
   plan->add_option("scen", scen, "MovingAI .scen file")->required();
   plan->add_option("-k", k, "use the first N agents of the scenario")->check(CLI::Range(1, 100000));

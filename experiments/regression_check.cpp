@@ -14,8 +14,8 @@ namespace {
 std::string table_key(const nlohmann::json& t) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%g", t["density"].get<double>());
-  return t["map"].get<std::string>() + " rho=" + buf + " M=" + std::to_string(t["agents"].get<int>()) +
-         " " + t["method"].get<std::string>();
+  return t["map"].get<std::string>() + " rho=" + buf +
+         " M=" + std::to_string(t["agents"].get<int>()) + " " + t["method"].get<std::string>();
 }
 
 }  // namespace
@@ -24,14 +24,17 @@ CheckReport check_against_baseline(const nlohmann::json& results, const nlohmann
                                    double tolerance) {
   CheckReport report;
   std::string& out = report.text;
+  int passed = 0, failed = 0;
   char line[512];
   for (const auto& r : results["runs"]) {
     if (r.value("status", "ok") != "ok") {
       report.passed = false;
+      ++failed;
       out += "FAIL run " + run_key(r) + " failed: " + r.value("error", "") + "\n";
     }
     if (r.value("collisions", 0) != 0) {
       report.passed = false;
+      ++failed;
       out += "FAIL run " + run_key(r) + " collided\n";
     }
   }
@@ -42,6 +45,7 @@ CheckReport check_against_baseline(const nlohmann::json& results, const nlohmann
     const auto it = now.find(key);
     if (it == now.end()) {
       report.passed = false;
+      ++failed;
       out += "FAIL " + key + ": missing from the results\n";
       continue;
     }
@@ -49,12 +53,15 @@ CheckReport check_against_baseline(const nlohmann::json& results, const nlohmann
     const double cur = it->second["throughput_per_min"]["mean"].get<double>();
     const double change = base > 0 ? (cur - base) / base : 0.0;
     const bool ok = change >= -tolerance;
-    std::snprintf(line, sizeof line, "%s %s: throughput %.3f -> %.3f tasks/min (%+.1f%%, tolerance -%.1f%%)\n",
+    std::snprintf(line, sizeof line,
+                  "%s %s: throughput %.3f -> %.3f tasks/min (%+.1f%%, tolerance -%.1f%%)\n",
                   ok ? "ok  " : "FAIL", key.c_str(), base, cur, 100 * change, 100 * tolerance);
     out += line;
     report.passed &= ok;
+    ++(ok ? passed : failed);
   }
-  out += report.passed ? "check passed\n" : "check FAILED\n";
+  // The closing line counts the tables checked, in the form CI runners read.
+  out += "check: " + std::to_string(passed) + " passed, " + std::to_string(failed) + " failed\n";
   return report;
 }
 
@@ -66,8 +73,9 @@ nlohmann::json merge_results(const std::vector<nlohmann::json>& parts,
   std::set<std::string> seen;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     if (parts[i]["config"] != config)
-      throw_input_error(names[i], 0, "its config differs from that of " + names.front() +
-                                         ": only parts of one sweep can be merged");
+      throw_input_error(names[i], 0,
+                        "its config differs from that of " + names.front() +
+                            ": only parts of one sweep can be merged");
     for (const auto& r : parts[i]["runs"])
       if (seen.insert(run_key(r)).second) runs.push_back(r);
   }
@@ -80,9 +88,10 @@ nlohmann::json merge_results(const std::vector<nlohmann::json>& parts,
   const nlohmann::json& sweep = config["sweep"];
   std::stable_sort(runs.begin(), runs.end(), [&](const nlohmann::json& a, const nlohmann::json& b) {
     auto rank = [&](const nlohmann::json& r) {
-      return std::make_tuple(index_in(sweep["map"], r["map"]), index_in(sweep["density"], r["density"]),
-                             index_in(sweep["agents"], r["agents"]), index_in(sweep["method"], r["method"]),
-                             index_in(config["seeds"], r["seed"]));
+      return std::make_tuple(
+          index_in(sweep["map"], r["map"]), index_in(sweep["density"], r["density"]),
+          index_in(sweep["agents"], r["agents"]), index_in(sweep["method"], r["method"]),
+          index_in(config["seeds"], r["seed"]));
     };
     return rank(a) < rank(b);
   });

@@ -2,9 +2,8 @@
 // `m2m check`: compares a results file with a baseline. It fails when a table's mean throughput
 // falls by more than `tolerance` (relative), a table of the baseline is missing, a run collided,
 // or a run failed; the report says what changed.
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace m2m {
 

@@ -1,12 +1,13 @@
 #include "results.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <unistd.h>
 
 #include "util/input_error.hpp"
 
@@ -98,7 +99,9 @@ nlohmann::json aggregate_tables(const nlohmann::json& runs) {
     auto [it, fresh] = groups.try_emplace(key.str());
     if (fresh) {
       order.push_back(key.str());
-      it->second.head = {{"map", r["map"]}, {"density", r["density"]}, {"agents", r["agents"]},
+      it->second.head = {{"map", r["map"]},
+                         {"density", r["density"]},
+                         {"agents", r["agents"]},
                          {"method", r["method"]}};
     }
     it->second.throughput.push_back(r.at("throughput_per_min").get<double>());
@@ -136,8 +139,9 @@ nlohmann::json read_results(const std::string& path) {
     throw_input_error(path, 0, std::string("not valid JSON: ") + e.what());
   }
   if (!doc.is_object() || doc.value("schema", "") != kResultsSchema)
-    throw_input_error(path, 0, std::string("expected a results file with \"schema\": \"") +
-                                   kResultsSchema + "\"");
+    throw_input_error(
+        path, 0,
+        std::string("expected a results file with \"schema\": \"") + kResultsSchema + "\"");
   if (!doc.contains("runs") || !doc["runs"].is_array())
     throw_input_error(path, 0, "expected a \"runs\" list");
   return doc;

@@ -2,10 +2,9 @@
 // The results file (DESIGN.md §4, "schema": "m2m.results.v1"): the resolved config, the generator,
 // one entry per run and the aggregated tables. Files are written atomically (temporary file in the
 // same folder, then rename), so a reader never sees a half-written file.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "config.hpp"
 #include "sim/metrics.hpp"

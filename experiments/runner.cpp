@@ -23,7 +23,8 @@ std::atomic<bool> g_stop{false};
 std::string format_seconds(double s) {
   char buf[32];
   if (s >= 3600) {
-    std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);
+    std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s / 3600),
+                  static_cast<int>(s / 60) % 60);
   } else if (s >= 60) {
     std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
   } else {
@@ -43,8 +44,9 @@ std::vector<RunSpec> shard_runs(const std::vector<RunSpec>& runs, int k, int n) 
   return out;
 }
 
-nlohmann::json run_one(const RunSpec& spec, const ExperimentConfig& config, const Warehouse& warehouse,
-                       const AllocatorRegistry& allocators, const PlannerRegistry& planners) {
+nlohmann::json run_one(const RunSpec& spec, const ExperimentConfig& config,
+                       const Warehouse& warehouse, const AllocatorRegistry& allocators,
+                       const PlannerRegistry& planners) {
   SimParams params;
   params.ticks = config.ticks;
   params.agents = spec.agents;
@@ -59,7 +61,8 @@ nlohmann::json run_one(const RunSpec& spec, const ExperimentConfig& config, cons
   RunMetrics metrics;
   metrics.window_ticks = config.window_ticks;
   try {
-    auto allocator = allocators.make(spec.method, method_params, config.file, "methods." + spec.method);
+    auto allocator =
+        allocators.make(spec.method, method_params, config.file, "methods." + spec.method);
     auto planner = planners.make(config.planner, config.planner_params, config.file, "planner");
     Simulation sim(warehouse, *allocator, *planner, params);
     try {
@@ -77,7 +80,8 @@ nlohmann::json run_one(const RunSpec& spec, const ExperimentConfig& config, cons
 SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& options,
                        const AllocatorRegistry& allocators, const PlannerRegistry& planners) {
   const std::string output = options.output.empty() ? config.output : options.output;
-  const std::vector<RunSpec> runs = shard_runs(expand_runs(config), options.shard_k, options.shard_n);
+  const std::vector<RunSpec> runs =
+      shard_runs(expand_runs(config), options.shard_k, options.shard_n);
   SweepOutcome outcome;
   outcome.runs_total = static_cast<int>(runs.size());
 
@@ -107,9 +111,10 @@ SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& opti
     std::map<std::string, int> order;
     for (const RunSpec& r : runs) order[r.key()] = r.index;
     nlohmann::json sorted = finished;
-    std::stable_sort(sorted.begin(), sorted.end(), [&](const nlohmann::json& a, const nlohmann::json& b) {
-      return order[run_key(a)] < order[run_key(b)];
-    });
+    std::stable_sort(sorted.begin(), sorted.end(),
+                     [&](const nlohmann::json& a, const nlohmann::json& b) {
+                       return order[run_key(a)] < order[run_key(b)];
+                     });
     outcome.document = results_document(config.resolved, sorted);
     if (!output.empty()) write_json_atomic(output, outcome.document);
   };
@@ -130,23 +135,24 @@ SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& opti
       if (entry["status"] != "ok") ++outcome.runs_failed;
       write();
       if (options.summaries) {
-        std::printf("[%d/%zu] %-22s rho=%-4g M=%-3d %-9s seed=%-3llu %s  %.2f tasks/min  %lld done  "
-                    "alloc %.2f ms  plan %.2f ms  %s\n",
-                    completed_here, todo.size(), spec.map.c_str(), spec.density, spec.agents,
-                    spec.method.c_str(), static_cast<unsigned long long>(spec.seed),
-                    entry["status"] == "ok" ? "ok" : "FAILED",
-                    entry["throughput_per_min"].get<double>(),
-                    static_cast<long long>(entry["tasks_completed"].get<std::int64_t>()),
-                    1e3 * entry["alloc_time_s"]["mean"].get<double>(),
-                    1e3 * entry["plan_time_s"]["mean"].get<double>(),
-                    entry["status"] == "ok" ? "" : entry["error"].get<std::string>().c_str());
+        std::printf(
+            "[%d/%zu] %-22s rho=%-4g M=%-3d %-9s seed=%-3llu %s  %.2f tasks/min  %lld done  "
+            "alloc %.2f ms  plan %.2f ms  %s\n",
+            completed_here, todo.size(), spec.map.c_str(), spec.density, spec.agents,
+            spec.method.c_str(), static_cast<unsigned long long>(spec.seed),
+            entry["status"] == "ok" ? "ok" : "FAILED", entry["throughput_per_min"].get<double>(),
+            static_cast<long long>(entry["tasks_completed"].get<std::int64_t>()),
+            1e3 * entry["alloc_time_s"]["mean"].get<double>(),
+            1e3 * entry["plan_time_s"]["mean"].get<double>(),
+            entry["status"] == "ok" ? "" : entry["error"].get<std::string>().c_str());
         std::fflush(stdout);
       }
       if (options.progress) {
         const double elapsed = clock.seconds();
-        const double eta = elapsed / completed_here * static_cast<double>(todo.size() - completed_here);
-        std::fprintf(stderr, "\r%d/%zu runs done, %s elapsed, ETA %s   ", completed_here, todo.size(),
-                     format_seconds(elapsed).c_str(), format_seconds(eta).c_str());
+        const double eta =
+            elapsed / completed_here * static_cast<double>(todo.size() - completed_here);
+        std::fprintf(stderr, "\r%d/%zu runs done, %s elapsed, ETA %s   ", completed_here,
+                     todo.size(), format_seconds(elapsed).c_str(), format_seconds(eta).c_str());
         if (completed_here == static_cast<int>(todo.size())) std::fprintf(stderr, "\n");
       }
     }

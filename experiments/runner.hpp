@@ -4,9 +4,8 @@
 // shared read-only). The results file is rewritten atomically after every finished run, so a
 // finished run is never lost; `resume` skips the runs the file already holds as finished.
 #include <functional>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "alloc/allocator.hpp"
 #include "config.hpp"
@@ -30,8 +29,9 @@ struct SweepOutcome {
 };
 
 // One run, start to end. Throws nothing: a failed run comes back with "status": "failed".
-nlohmann::json run_one(const RunSpec& spec, const ExperimentConfig& config, const Warehouse& warehouse,
-                       const AllocatorRegistry& allocators, const PlannerRegistry& planners);
+nlohmann::json run_one(const RunSpec& spec, const ExperimentConfig& config,
+                       const Warehouse& warehouse, const AllocatorRegistry& allocators,
+                       const PlannerRegistry& planners);
 
 SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& options,
                        const AllocatorRegistry& allocators, const PlannerRegistry& planners);

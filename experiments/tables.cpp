@@ -51,17 +51,16 @@ std::string format_tables(const nlohmann::json& results, const std::string& form
   for (const auto& t : tables) {
     const auto& th = t["throughput_per_min"];
     const auto& al = t["alloc_time_s"];
-    const std::vector<std::string> cells = {
-        t["map"].get<std::string>(),
-        density_key(t["density"].get<double>()),
-        std::to_string(t["agents"].get<int>()),
-        t["method"].get<std::string>(),
-        std::to_string(t["runs"].get<int>()),
-        fixed(th["mean"].get<double>(), 2),
-        fixed(th["median"].get<double>(), 2),
-        fixed(th["std"].get<double>(), 2),
-        fixed(1e3 * al["mean"].get<double>(), 3),
-        fixed(1e3 * al["std"].get<double>(), 3)};
+    const std::vector<std::string> cells = {t["map"].get<std::string>(),
+                                            density_key(t["density"].get<double>()),
+                                            std::to_string(t["agents"].get<int>()),
+                                            t["method"].get<std::string>(),
+                                            std::to_string(t["runs"].get<int>()),
+                                            fixed(th["mean"].get<double>(), 2),
+                                            fixed(th["median"].get<double>(), 2),
+                                            fixed(th["std"].get<double>(), 2),
+                                            fixed(1e3 * al["mean"].get<double>(), 3),
+                                            fixed(1e3 * al["std"].get<double>(), 3)};
     std::string row;
     for (std::size_t i = 0; i < cells.size(); ++i)
       row += (csv ? (i ? "," : "") : "| ") + cells[i] + (csv ? "" : " ");

@@ -1,13 +1,13 @@
 // The m2m command's exit codes and messages on bad input (DESIGN.md §4: exit code 2, one clear
 // message naming the file and what was expected; no crash, no half-written file).
-#include <catch2/catch.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "test_paths.hpp"
 
@@ -23,7 +23,8 @@ struct Outcome {
 
 Outcome run_cli(const std::string& args) {
   const fs::path err = fs::temp_directory_path() / ("m2m_cli_err_" + std::to_string(::getpid()));
-  const std::string cmd = "'" + m2m::test::cli_path() + "' " + args + " >/dev/null 2>'" + err.string() + "'";
+  const std::string cmd =
+      "'" + m2m::test::cli_path() + "' " + args + " >/dev/null 2>'" + err.string() + "'";
   const int status = std::system(cmd.c_str());
   Outcome o;
   o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -36,7 +37,8 @@ Outcome run_cli(const std::string& args) {
 }
 
 fs::path write_temp(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("m2m_cli_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path p =
+      fs::temp_directory_path() / ("m2m_cli_" + std::to_string(::getpid()) + "_" + name);
   std::ofstream(p) << text;
   return p;
 }
@@ -58,7 +60,8 @@ TEST_CASE("Bad input exits with code 2 and one message", "[cli]") {
   CHECK(map.code == 2);
   CHECK_THAT(map.err, Contains("no_such_layout"));
 
-  const fs::path good = write_temp("good.yaml", "ticks: 10\nsweep: {method: [nearest], agents: [2]}\n");
+  const fs::path good =
+      write_temp("good.yaml", "ticks: 10\nsweep: {method: [nearest], agents: [2]}\n");
   CHECK(run_cli("run '" + good.string() + "' --shard 3/2").code == 2);
   CHECK(run_cli("run '" + good.string() + "' --jobs 0").code == 2);
   CHECK(run_cli("frobnicate").code == 2);

@@ -1,6 +1,7 @@
 // Config parsing and its bad-input messages (issue 2, DESIGN.md §4).
 #include <catch2/catch.hpp>
 
+#include "builtin_registries.hpp"
 #include "config.hpp"
 #include "test_paths.hpp"
 #include "util/input_error.hpp"
@@ -10,14 +11,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-struct Registries {
-  AllocatorRegistry allocators{"method"};
-  PlannerRegistry planners{"planner"};
-  Registries() {
-    register_builtin_allocators(allocators);
-    register_builtin_planners(planners);
-  }
-};
+using Registries = BuiltinRegistries;
 
 ExperimentConfig parse(const std::string& text) {
   static const Registries reg;
@@ -56,7 +50,8 @@ TEST_CASE("A config expands into the cartesian product of its sweep, seeds inner
 }
 
 TEST_CASE("Explicit seed lists and the demo config", "[config]") {
-  CHECK(parse("seeds: [3, 9]\nsweep: {method: nearest}\n").seeds == std::vector<std::uint64_t>{3, 9});
+  CHECK(parse("seeds: [3, 9]\nsweep: {method: nearest}\n").seeds ==
+        std::vector<std::uint64_t>{3, 9});
   static const Registries reg;
   const ExperimentConfig demo =
       load_config(test::source_dir() + "/configs/demo.yaml", reg.allocators, reg.planners);
@@ -69,8 +64,9 @@ TEST_CASE("Config syntax error names the file and line", "[config][errors]") {
 }
 
 TEST_CASE("Unknown config key suggests the nearest valid one", "[config][errors]") {
-  CHECK_THAT(error_of("name: x\ntick: 100\n"),
-             Contains("cfg.yaml:2") && Contains("unknown key 'tick'") && Contains("did you mean 'ticks'"));
+  CHECK_THAT(error_of("name: x\ntick: 100\n"), Contains("cfg.yaml:2") &&
+                                                   Contains("unknown key 'tick'") &&
+                                                   Contains("did you mean 'ticks'"));
   CHECK_THAT(error_of("sweep: {maps: [restricted]}\n"),
              Contains("unknown key 'sweep.maps'") && Contains("did you mean 'map'"));
 }

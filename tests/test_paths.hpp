@@ -6,7 +6,9 @@
 namespace m2m::test {
 
 inline std::string maps_dir() { return M2M_MAPS_DIR; }
-inline bool have_maps() { return std::filesystem::exists(std::string(M2M_MAPS_DIR) + "/SOURCE.md"); }
+inline bool have_maps() {
+  return std::filesystem::exists(std::string(M2M_MAPS_DIR) + "/SOURCE.md");
+}
 inline std::string map_path(const std::string& name) { return maps_dir() + "/" + name; }
 inline std::string source_dir() { return M2M_SOURCE_DIR; }
 inline std::string cli_path() { return M2M_CLI; }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "grid/distance_table.hpp"
+#include "grid_fixture.hpp"
 #include "mapf/pbs.hpp"
 #include "mapf/pbs_planner.hpp"
 #include "mapf/plan_validation.hpp"
@@ -22,13 +23,7 @@ using m2m::Cell;
 using m2m::Path;
 
 m2m::Grid make_grid(const std::vector<std::string>& rows) {
-  m2m::Grid g;
-  g.height = static_cast<int>(rows.size());
-  g.width = static_cast<int>(rows[0].size());
-  for (const auto& r : rows)
-    for (const char ch : r) g.cells.push_back(static_cast<m2m::CellKind>(ch));
-  m2m::finalize_grid(g);
-  return g;
+  return m2m::test::grid_from_rows(rows);
 }
 
 m2m::Budget nodes(std::int64_t n) {

@@ -2,6 +2,7 @@
 // each, and the two objectives on a plan with trailing waits.
 #include <catch2/catch.hpp>
 
+#include "grid_fixture.hpp"
 #include "mapf/plan_validation.hpp"
 
 namespace {
@@ -10,13 +11,7 @@ using m2m::Cell;
 using m2m::Path;
 
 m2m::Grid make_grid(const std::vector<std::string>& rows) {
-  m2m::Grid g;
-  g.height = static_cast<int>(rows.size());
-  g.width = static_cast<int>(rows[0].size());
-  for (const auto& r : rows)
-    for (const char ch : r) g.cells.push_back(static_cast<m2m::CellKind>(ch));
-  m2m::finalize_grid(g);
-  return g;
+  return m2m::test::grid_from_rows(rows);
 }
 
 // 2 x 4:   . . . .

@@ -1,14 +1,15 @@
 // Sweeps: parallel workers, shards and merge, resume, regression checks (issue 6), and crash
 // safety of the m2m command under SIGKILL (issue 7).
-#include <catch2/catch.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
+#include "builtin_registries.hpp"
 #include "config.hpp"
 #include "regression_check.hpp"
 #include "results.hpp"
@@ -20,14 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Registries {
-  AllocatorRegistry allocators{"method"};
-  PlannerRegistry planners{"planner"};
-  Registries() {
-    register_builtin_allocators(allocators);
-    register_builtin_planners(planners);
-  }
-};
+using Registries = BuiltinRegistries;
 
 const Registries& registries() {
   static const Registries reg;
@@ -45,8 +39,8 @@ fs::path temp_dir(const std::string& name) {
   return d;
 }
 
-SweepOutcome sweep(const ExperimentConfig& c, const std::string& out, int jobs, int k = 1, int n = 1,
-                   bool resume = false) {
+SweepOutcome sweep(const ExperimentConfig& c, const std::string& out, int jobs, int k = 1,
+                   int n = 1, bool resume = false) {
   RunnerOptions o;
   o.output = out;
   o.jobs = jobs;
@@ -122,7 +116,8 @@ TEST_CASE("A deliberately worse result fails the regression check", "[runner]") 
   const nlohmann::json& base = s.document;
   CHECK(check_against_baseline(base, base, 0.03).passed);
   nlohmann::json worse = base;
-  for (auto& r : worse["runs"]) r["throughput_per_min"] = r["throughput_per_min"].get<double>() * 0.9;
+  for (auto& r : worse["runs"])
+    r["throughput_per_min"] = r["throughput_per_min"].get<double>() * 0.9;
   worse["tables"] = aggregate_tables(worse["runs"]);
   const CheckReport r = check_against_baseline(worse, base, 0.03);
   CHECK_FALSE(r.passed);

@@ -1,9 +1,9 @@
 // The lifelong simulation: tick validation, goals, deadlock breaking, and whole runs (issue 3).
 #include <catch2/catch.hpp>
-
 #include <map>
 
 #include "alloc/allocator.hpp"
+#include "builtin_registries.hpp"
 #include "grid/layouts.hpp"
 #include "grid_fixture.hpp"
 #include "mapf/planner.hpp"
@@ -34,7 +34,8 @@ TEST_CASE("Goals: task targets, idle robots stay, or go home where their cell is
   const auto goals = assign_goals(g, {{2, 4, kNoCell, false}, {3, 5, 2, false}});
   CHECK(goals == std::vector<Cell>{4, 2});
   // Robot 0's home is robot 1's idle cell: robot 1 keeps it, robot 0 takes the nearest free cell.
-  const auto goals2 = assign_goals(g, {{2, 4, kNoCell, false}, {4, 5, kNoCell, false}, {3, 6, 2, false}});
+  const auto goals2 =
+      assign_goals(g, {{2, 4, kNoCell, false}, {4, 5, kNoCell, false}, {3, 6, 2, false}});
   CHECK(goals2[2] == 2);
   CHECK(goals2[1] == 4);
   CHECK(goals2[0] != 2);
@@ -57,24 +58,19 @@ TEST_CASE("Deadlock breaking uncrosses goals in a dead-end aisle", "[sim]") {
   inv.place(1, 0);  // occupied: not a candidate
   inv.reserve(2, 7);
   inv.reserve(3, 8);
-  const auto dest = exchange_destinations(d, inv, {{4, TaskType::Inbound, 3}, {5, TaskType::Inbound, 2}});
+  const auto dest =
+      exchange_destinations(d, inv, {{4, TaskType::Inbound, 3}, {5, TaskType::Inbound, 2}});
   // Squared distances: {4->3, 5->2} costs 1 + 9 = 10, {4->2, 5->3} costs 4 + 4 = 8, and 0 is
   // worse for either; the order-preserving answer wins.
   CHECK(dest == std::vector<Cell>{2, 3});
-  const auto dest2 = exchange_destinations(d, inv, {{3, TaskType::Inbound, 3}, {4, TaskType::Inbound, 2}});
+  const auto dest2 =
+      exchange_destinations(d, inv, {{3, TaskType::Inbound, 3}, {4, TaskType::Inbound, 2}});
   CHECK(dest2 == std::vector<Cell>{2, 3});
 }
 
 namespace {
 
-struct Registries {
-  AllocatorRegistry allocators{"method"};
-  PlannerRegistry planners{"planner"};
-  Registries() {
-    register_builtin_allocators(allocators);
-    register_builtin_planners(planners);
-  }
-};
+using Registries = BuiltinRegistries;
 
 // Runs `ticks` ticks and checks the world's invariants after every tick.
 RunMetrics run_checked(const std::string& map, const std::string& method, int agents, double rho,
@@ -82,8 +78,9 @@ RunMetrics run_checked(const std::string& map, const std::string& method, int ag
   static const Registries reg;
   const Warehouse w(load_map_spec(map).grid);
   YAML::Node params = YAML::Load("{budget: {iterations: 20, time_limit_s: 10}}");
-  auto allocator = reg.allocators.make(method, method == "nearest" || method == "central" ? YAML::Node() : params,
-                                       "test", "methods." + method);
+  auto allocator = reg.allocators.make(
+      method, method == "nearest" || method == "central" ? YAML::Node() : params, "test",
+      "methods." + method);
   auto planner = reg.planners.make("pbs", YAML::Node(), "test", "planner");
   SimParams p;
   p.ticks = ticks;
@@ -94,7 +91,8 @@ RunMetrics run_checked(const std::string& map, const std::string& method, int ag
   const int skus = p.tasks.skus;
   std::vector<int> initial(static_cast<std::size_t>(skus));
   for (int k = 0; k < skus; ++k) initial[static_cast<std::size_t>(k)] = sim.inventory().stored(k);
-  std::vector<int> stored_in(static_cast<std::size_t>(skus), 0), picked_out(static_cast<std::size_t>(skus), 0);
+  std::vector<int> stored_in(static_cast<std::size_t>(skus), 0),
+      picked_out(static_cast<std::size_t>(skus), 0);
   std::map<int, TaskRecord> previous;
   while (sim.tick() < ticks) {
     sim.step();
@@ -105,16 +103,17 @@ RunMetrics run_checked(const std::string& map, const std::string& method, int ag
         if (t.task.type == TaskType::Inbound) ++stored_in[static_cast<std::size_t>(t.task.sku)];
       }
     for (const auto& [id, t] : sim.open_tasks())
-      if (t.task.type == TaskType::Outbound && t.picked && !(previous.count(id) && previous.at(id).picked))
+      if (t.task.type == TaskType::Outbound && t.picked &&
+          !(previous.count(id) && previous.at(id).picked))
         ++picked_out[static_cast<std::size_t>(t.task.sku)];
     for (const auto& [id, t] : previous)
       if (!sim.open_tasks().count(id) && t.task.type == TaskType::Outbound && !t.picked)
         ++picked_out[static_cast<std::size_t>(t.task.sku)];  // picked and dropped in one tick
     // Conservation per SKU: stored = initial + inbound delivered - outbound picked.
     for (int k = 0; k < skus; ++k)
-      REQUIRE(sim.inventory().stored(k) ==
-              initial[static_cast<std::size_t>(k)] + stored_in[static_cast<std::size_t>(k)] -
-                  picked_out[static_cast<std::size_t>(k)]);
+      REQUIRE(sim.inventory().stored(k) == initial[static_cast<std::size_t>(k)] +
+                                               stored_in[static_cast<std::size_t>(k)] -
+                                               picked_out[static_cast<std::size_t>(k)]);
     // Every allocated task's cells are reserved by it alone; robots on distinct cells.
     std::map<Cell, int> robot_at;
     for (std::size_t i = 0; i < sim.robots().size(); ++i)

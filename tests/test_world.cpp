@@ -1,7 +1,6 @@
 // The world model: inventory, live task sets, task stream (issue 2).
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <deque>
 
 #include "grid/layouts.hpp"
@@ -109,7 +108,8 @@ struct Service {
 // Releases tasks for `ticks` ticks and serves them in release order, up to `rate` per tick: an
 // outbound task takes the lowest stored cell of its SKU to the lowest empty station (where the
 // item leaves); an inbound task takes its item from its station to the lowest empty storage cell.
-Service synthetic_service(double rho, int ticks, std::uint64_t seed, std::vector<Task>* log = nullptr) {
+Service synthetic_service(double rho, int ticks, std::uint64_t seed,
+                          std::vector<Task>* log = nullptr) {
   const Grid g = load_map_spec("restricted").grid;
   Inventory inv(g, 30);
   Rng rng(seed);

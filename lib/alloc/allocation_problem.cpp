@@ -28,7 +28,8 @@ std::string check_allocation(const AllocationProblem& problem, const Allocation&
              std::to_string(problem.beta);
     for (const auto& a : seq) {
       const auto it = tasks.find(a.task);
-      if (it == tasks.end()) return who + " got task " + std::to_string(a.task) + ", which is not free";
+      if (it == tasks.end())
+        return who + " got task " + std::to_string(a.task) + ", which is not free";
       if (!used_tasks.insert(a.task).second)
         return "task " + std::to_string(a.task) + " is allocated twice";
       if (!in_set(it->second->start_set, a.start))

@@ -4,10 +4,9 @@
 // per allocation round with an explicit budget and a seeded RNG.
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "alloc/allocation_problem.hpp"
 #include "util/budget.hpp"

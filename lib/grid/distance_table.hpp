@@ -37,7 +37,8 @@ class DistanceTable {
 
  private:
   const std::uint16_t* row(Cell target) const {
-    const std::uint16_t* r = rows_[static_cast<std::size_t>(target)].load(std::memory_order_acquire);
+    const std::uint16_t* r =
+        rows_[static_cast<std::size_t>(target)].load(std::memory_order_acquire);
     return r ? r : build_row(target);
   }
   const std::uint16_t* build_row(Cell target) const;

@@ -18,16 +18,36 @@ int Grid::neighbors(Cell c, std::array<Cell, 4>& out) const {
   return n;
 }
 
+const char* role_name(CellKind kind) {
+  switch (kind) {
+    case CellKind::Storage:
+      return "storage";
+    case CellKind::Station:
+      return "station";
+    case CellKind::Home:
+      return "home";
+    default:
+      return "cell";
+  }
+}
+
 void finalize_grid(Grid& grid) {
   grid.storage.clear();
   grid.stations.clear();
   grid.homes.clear();
   for (Cell c = 0; c < grid.size(); ++c) {
     switch (grid.kind(c)) {
-      case CellKind::Storage: grid.storage.push_back(c); break;
-      case CellKind::Station: grid.stations.push_back(c); break;
-      case CellKind::Home: grid.homes.push_back(c); break;
-      default: break;
+      case CellKind::Storage:
+        grid.storage.push_back(c);
+        break;
+      case CellKind::Station:
+        grid.stations.push_back(c);
+        break;
+      case CellKind::Home:
+        grid.homes.push_back(c);
+        break;
+      default:
+        break;
     }
   }
 }

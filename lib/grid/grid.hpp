@@ -39,6 +39,9 @@ struct Grid {
   bool adjacent(Cell a, Cell b) const { return manhattan(a, b) == 1; }
 };
 
+// "storage", "station", "home" or "cell", for messages.
+const char* role_name(CellKind kind);
+
 // Builds the role lists from `cells`.
 void finalize_grid(Grid& grid);
 

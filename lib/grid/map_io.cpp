@@ -84,19 +84,6 @@ void check_size(const std::string& source, int line, long long height, long long
                           " rows and columns and " + std::to_string(kMaxMapCells) + " cells");
 }
 
-std::string role_name(CellKind k) {
-  switch (k) {
-    case CellKind::Storage:
-      return "storage";
-    case CellKind::Station:
-      return "station";
-    case CellKind::Home:
-      return "home";
-    default:
-      return "cell";
-  }
-}
-
 std::string where(const Grid& g, Cell c) {
   return "row " + std::to_string(g.row(c)) + ", col " + std::to_string(g.col(c));
 }
@@ -117,7 +104,7 @@ void validate_impl(const Grid& g, const std::string& source, int first_row_line)
   Cell first = 0;
   while (!g.is_endpoint(first)) ++first;
   throw_input_error(source, first_row_line > 0 ? first_row_line + g.row(bad) : 0,
-                    role_name(g.kind(bad)) + " cell at " + where(g, bad) +
+                    std::string(role_name(g.kind(bad))) + " cell at " + where(g, bad) +
                         " cannot be reached from the " + role_name(g.kind(first)) + " cell at " +
                         where(g, first) + "; every endpoint must reach every other");
 }

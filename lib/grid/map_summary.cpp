@@ -7,19 +7,6 @@
 namespace m2m {
 namespace {
 
-const char* role_name(CellKind k) {
-  switch (k) {
-    case CellKind::Storage:
-      return "storage";
-    case CellKind::Station:
-      return "station";
-    case CellKind::Home:
-      return "home";
-    default:
-      return "cell";
-  }
-}
-
 std::string where(const Grid& g, Cell c) {
   return std::string(role_name(g.kind(c))) + " cell at row " + std::to_string(g.row(c)) + ", col " +
          std::to_string(g.col(c));

@@ -3,17 +3,11 @@
 #include <algorithm>
 #include <unordered_map>
 
+#include "util/str_cat.hpp"
+
 namespace m2m {
 
 namespace {
-
-// Appends piecewise: g++ 12 warns falsely (-Wrestrict, GCC bug 105329) on "x" + std::string.
-template <class... Parts>
-std::string cat(const Parts&... parts) {
-  std::string s;
-  (s.append(parts), ...);
-  return s;
-}
 
 std::string num(long long v) { return std::to_string(v); }
 

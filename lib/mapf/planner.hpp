@@ -8,10 +8,9 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "grid/distance_table.hpp"
 #include "grid/grid.hpp"
@@ -32,9 +31,9 @@ struct PlanningProblem {
 
 struct PlanResult {
   bool success = false;
-  std::vector<Path> paths;      // one per robot when success
+  std::vector<Path> paths;  // one per robot when success
   int valid_for = std::numeric_limits<int>::max();
-  std::int64_t nodes = 0;       // high-level nodes expanded
+  std::int64_t nodes = 0;  // high-level nodes expanded
   std::int64_t low_level_calls = 0;
   double seconds = 0.0;
 };

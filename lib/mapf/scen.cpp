@@ -9,18 +9,11 @@
 
 #include "mapf/plan_validation.hpp"
 #include "util/input_error.hpp"
+#include "util/str_cat.hpp"
 
 namespace m2m {
 
 namespace {
-
-// Appends piecewise: g++ 12 warns falsely (-Wrestrict, GCC bug 105329) on "x" + std::string.
-template <class... Parts>
-std::string cat(const Parts&... parts) {
-  std::string s;
-  (s.append(parts), ...);
-  return s;
-}
 
 std::vector<std::string> split_fields(const std::string& line) {
   std::vector<std::string> out;

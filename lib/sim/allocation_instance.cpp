@@ -51,9 +51,8 @@ AllocationProblem build_allocation_problem(const Grid& grid, const DistanceTable
       v.destination_set =
           set_of(0, 0, [&] { return unreserved_sorted(inventory, inventory.empty_storage()); });
     } else {
-      v.start_set = set_of(1, t->sku, [&] {
-        return unreserved_sorted(inventory, inventory.storage_with(t->sku));
-      });
+      v.start_set = set_of(
+          1, t->sku, [&] { return unreserved_sorted(inventory, inventory.storage_with(t->sku)); });
       v.destination_set =
           set_of(2, 0, [&] { return unreserved_sorted(inventory, inventory.empty_stations()); });
     }
@@ -85,8 +84,8 @@ AllocationInstance make_allocation_instance(const std::string& map_spec, int rob
   std::vector<Cell> homes = in.grid->homes;
   std::vector<RobotView> views;
   for (int i = 0; i < robots; ++i) {
-    const auto j = static_cast<std::size_t>(
-        uniform_int(rng, i, static_cast<std::int64_t>(homes.size()) - 1));
+    const auto j =
+        static_cast<std::size_t>(uniform_int(rng, i, static_cast<std::int64_t>(homes.size()) - 1));
     std::swap(homes[static_cast<std::size_t>(i)], homes[j]);
     const Cell c = homes[static_cast<std::size_t>(i)];
     views.push_back({c, kNoTask, c, 0});

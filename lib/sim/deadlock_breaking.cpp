@@ -14,7 +14,8 @@ namespace {
 // (rows.size() <= columns.size(), row i holding column i) when no assignment exists.
 std::vector<int> squared_assignment(const DistanceTable& dist, const std::vector<Cell>& rows,
                                     const std::vector<Cell>& columns) {
-  Eigen::MatrixXd cost(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(columns.size()));
+  Eigen::MatrixXd cost(static_cast<Eigen::Index>(rows.size()),
+                       static_cast<Eigen::Index>(columns.size()));
   for (std::size_t r = 0; r < rows.size(); ++r)
     for (std::size_t c = 0; c < columns.size(); ++c) {
       const double d = dist(rows[r], columns[c]);

@@ -13,9 +13,7 @@ void RunningStats::add(double x) {
   max_ = n_ == 1 ? x : std::max(max_, x);
 }
 
-double RunningStats::std() const {
-  return n_ > 1 ? std::sqrt(m2_ / static_cast<double>(n_)) : 0.0;
-}
+double RunningStats::std() const { return n_ > 1 ? std::sqrt(m2_ / static_cast<double>(n_)) : 0.0; }
 
 void RunMetrics::record_completion(std::int64_t tick, std::int64_t service_ticks) {
   ++tasks_completed;
@@ -35,7 +33,8 @@ std::vector<double> RunMetrics::throughput_series_per_min() const {
   std::vector<double> out;
   for (std::int64_t w = 0; w < windows; ++w) {
     const auto i = static_cast<std::size_t>(w);
-    const double done = i < completed_per_window.size() ? static_cast<double>(completed_per_window[i]) : 0.0;
+    const double done =
+        i < completed_per_window.size() ? static_cast<double>(completed_per_window[i]) : 0.0;
     out.push_back(done / window_ticks * 60.0);
   }
   return out;

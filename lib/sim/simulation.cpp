@@ -6,8 +6,8 @@
 #include <string>
 
 #include "alloc/allocation_problem.hpp"
-#include "sim/allocation_instance.hpp"
 #include "mapf/prioritized_fallback.hpp"
+#include "sim/allocation_instance.hpp"
 #include "sim/deadlock_breaking.hpp"
 #include "sim/goals.hpp"
 #include "sim/tick_validation.hpp"
@@ -17,7 +17,12 @@ namespace m2m {
 namespace {
 
 // Independent random streams of one run, derived from its seed.
-enum Stream : std::uint64_t { kInventoryStream = 0, kTaskStream = 1, kAllocStream = 2, kHomeStream = 3 };
+enum Stream : std::uint64_t {
+  kInventoryStream = 0,
+  kTaskStream = 1,
+  kAllocStream = 2,
+  kHomeStream = 3
+};
 
 Inventory initial_inventory(const Grid& grid, const SimParams& params) {
   Inventory inventory(grid, params.tasks.skus);
@@ -52,8 +57,8 @@ Simulation::Simulation(const Warehouse& warehouse, Allocator& allocator, Planner
   std::vector<Cell> homes = grid.homes;
   Rng rng(derive_seed(params.seed, kHomeStream));
   for (int i = 0; i < params.agents; ++i) {
-    const auto j = static_cast<std::size_t>(
-        uniform_int(rng, i, static_cast<std::int64_t>(homes.size()) - 1));
+    const auto j =
+        static_cast<std::size_t>(uniform_int(rng, i, static_cast<std::int64_t>(homes.size()) - 1));
     std::swap(homes[static_cast<std::size_t>(i)], homes[j]);
     RobotState r;
     r.cell = r.home = homes[static_cast<std::size_t>(i)];
@@ -146,7 +151,8 @@ void Simulation::allocate() {
   metrics_.lns_iterations.add(static_cast<double>(allocation.iterations));
   const std::string error = check_allocation(problem, allocation);
   if (!error.empty())
-    throw SimulationError("tick " + std::to_string(tick_) + ": the allocator returned an invalid allocation: " + error);
+    throw SimulationError("tick " + std::to_string(tick_) +
+                          ": the allocator returned an invalid allocation: " + error);
 
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     for (const Assignment& a : allocation.sequences[i]) {
@@ -210,7 +216,8 @@ void Simulation::plan() {
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
       const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-      return warehouse_.dist(problem.starts[ua], goals[ua]) < warehouse_.dist(problem.starts[ub], goals[ub]);
+      return warehouse_.dist(problem.starts[ua], goals[ua]) <
+             warehouse_.dist(problem.starts[ub], goals[ub]);
     });
     FallbackPlan fallback = plan_prioritized_fallback(problem, order, planner_.budget());
     if (fallback.result.success) {
@@ -277,8 +284,8 @@ void Simulation::move() {
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     before.push_back(robots_[i].cell);
     const Path& p = paths_[i];
-    const auto k = static_cast<std::size_t>(std::min<std::int64_t>(
-        tick_ + 1 - plan_tick_, static_cast<std::int64_t>(p.size()) - 1));
+    const auto k = static_cast<std::size_t>(
+        std::min<std::int64_t>(tick_ + 1 - plan_tick_, static_cast<std::int64_t>(p.size()) - 1));
     // Past a windowed plan's guarantee every robot waits, which is always collision-free.
     after.push_back(safe && !p.empty() ? p[k] : robots_[i].cell);
   }
@@ -291,8 +298,8 @@ void Simulation::move() {
 void Simulation::pick(RobotState& robot, TaskRecord& t) {
   const int sku = inventory_.take(t.start);
   if (sku != t.task.sku)
-    throw SimulationError("task " + std::to_string(t.task.id) + " picked SKU " + std::to_string(sku) +
-                          ", expected " + std::to_string(t.task.sku));
+    throw SimulationError("task " + std::to_string(t.task.id) + " picked SKU " +
+                          std::to_string(sku) + ", expected " + std::to_string(t.task.sku));
   inventory_.unreserve(t.start, t.task.id);
   if (t.task.type == TaskType::Outbound) {
     if (skus_) skus_->remove(t.start, sku);
@@ -326,7 +333,8 @@ void Simulation::serve() {
     const Cell target = t.picked ? t.destination : t.start;
     if (r.cell != target) continue;
     // Arrival starts the pick or place; it completes after its duration (0: in the same tick).
-    if (r.busy_until < 0) r.busy_until = now + (t.picked ? params_.place_ticks : params_.pick_ticks);
+    if (r.busy_until < 0)
+      r.busy_until = now + (t.picked ? params_.place_ticks : params_.pick_ticks);
     if (now < r.busy_until) continue;
     r.busy_until = -1;
     if (!t.picked) {

@@ -47,8 +47,8 @@ struct RobotState {
   Cell home = kNoCell;
   std::vector<int> sequence;  // task ids; the first is committed
   bool carrying = false;
-  bool sent_home = false;           // idle robot sent home after a planner failure
-  std::int64_t busy_until = -1;     // a pick or place in progress ends at this tick
+  bool sent_home = false;        // idle robot sent home after a planner failure
+  std::int64_t busy_until = -1;  // a pick or place in progress ends at this tick
 };
 
 struct TaskRecord {

@@ -20,8 +20,8 @@ std::string validate_tick(const Grid& grid, const std::vector<Cell>& before,
       return "robot " + std::to_string(i) + " jumped from " + where(a) + " to " + where(b);
     const auto [it, fresh] = at_after.emplace(b, i);
     if (!fresh)
-      return "vertex conflict: robots " + std::to_string(it->second) + " and " +
-             std::to_string(i) + " at " + where(b);
+      return "vertex conflict: robots " + std::to_string(it->second) + " and " + std::to_string(i) +
+             " at " + where(b);
     if (a != b) {
       const auto other = at_before.find(b);
       if (other != at_before.end() && after[other->second] == a)

@@ -82,7 +82,8 @@ YAML::Node ParamReader::child(const std::string& key) const {
 
 void ParamReader::fail(const std::string& key, const std::string& what) const {
   const YAML::Node n = child(key);
-  throw_input_error(file_, yaml_line(n.IsDefined() ? n : node_), "'" + key_path(key) + "': " + what);
+  throw_input_error(file_, yaml_line(n.IsDefined() ? n : node_),
+                    "'" + key_path(key) + "': " + what);
 }
 
 void ParamReader::read(const std::string& key, std::int64_t& value, std::int64_t lo,
@@ -144,7 +145,8 @@ void ParamReader::read(const std::string& key, std::string& value,
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
       const std::string near = nearest_word(v, allowed);
-      fail(key, "unknown value '" + v + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+      fail(key, "unknown value '" + v + "'" +
+                    (near.empty() ? "" : " (did you mean '" + near + "'?)") +
                     "; expected one of: " + list);
     }
     value = v;

@@ -3,13 +3,13 @@
 // suggestion of the nearest valid one. Every error is an InputError naming the file, the line and
 // the key path ("methods.m2m.beta"). The values read (defaults included) are echoed as JSON so
 // that results record every parameter of a run.
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "util/budget.hpp"
 

@@ -1,12 +1,12 @@
 #pragma once
 // A name -> factory registry for plugins (allocators, planners). Registration is explicit
 // (register_builtin_* functions called by the program), so static linking drops nothing.
+#include <yaml-cpp/yaml.h>
+
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "util/input_error.hpp"
 #include "util/param_reader.hpp"

@@ -33,7 +33,8 @@ void Inventory::remove(std::vector<Cell>& list, Cell c) {
 void Inventory::place(Cell c, int sku) {
   const CellKind k = grid_->kind(c);
   if (k != CellKind::Storage && k != CellKind::Station)
-    throw std::logic_error("place: cell " + std::to_string(c) + " is not a storage or station cell");
+    throw std::logic_error("place: cell " + std::to_string(c) +
+                           " is not a storage or station cell");
   if (sku < 0 || sku >= num_skus_) throw std::logic_error("place: bad SKU " + std::to_string(sku));
   if (holds_item(c)) throw std::logic_error("place: cell " + std::to_string(c) + " is occupied");
   item_[idx(c)] = sku;
@@ -73,8 +74,9 @@ void Inventory::unreserve(Cell c, int task) {
 }
 
 double Inventory::fill_pct() const {
-  return grid_->storage.empty() ? 0.0
-                                : 100.0 * stored_total_ / static_cast<double>(grid_->storage.size());
+  return grid_->storage.empty()
+             ? 0.0
+             : 100.0 * stored_total_ / static_cast<double>(grid_->storage.size());
 }
 
 }  // namespace m2m

@@ -34,7 +34,9 @@ class Inventory {
 
   // Storage cells holding an item of `sku`, empty storage cells, empty station cells
   // (unordered; reservations are not filtered out here).
-  const std::vector<Cell>& storage_with(int sku) const { return by_sku_[static_cast<std::size_t>(sku)]; }
+  const std::vector<Cell>& storage_with(int sku) const {
+    return by_sku_[static_cast<std::size_t>(sku)];
+  }
   const std::vector<Cell>& empty_storage() const { return empty_storage_; }
   const std::vector<Cell>& empty_stations() const { return empty_stations_; }
 

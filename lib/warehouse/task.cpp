@@ -36,9 +36,9 @@ std::vector<Cell> start_cells(const Task& task, const Inventory& inventory) {
 }
 
 std::vector<Cell> destination_cells(const Task& task, const Inventory& inventory) {
-  return unreserved_sorted(task, inventory, task.type == TaskType::Inbound
-                                                ? inventory.empty_storage()
-                                                : inventory.empty_stations());
+  return unreserved_sorted(
+      task, inventory,
+      task.type == TaskType::Inbound ? inventory.empty_storage() : inventory.empty_stations());
 }
 
 bool is_valid_start(const Task& task, const Inventory& inventory, Cell c) {

@@ -8,11 +8,12 @@ namespace m2m {
 void fill_initial_inventory(Inventory& inventory, double density, Rng& rng) {
   std::vector<Cell> cells = inventory.grid().storage;
   const auto count = static_cast<std::size_t>(
-      std::min<double>(static_cast<double>(cells.size()), std::ceil(density * static_cast<double>(cells.size()) - 1e-9)));
+      std::min<double>(static_cast<double>(cells.size()),
+                       std::ceil(density * static_cast<double>(cells.size()) - 1e-9)));
   // Partial Fisher-Yates: the first `count` cells are a uniform sample.
   for (std::size_t i = 0; i < count; ++i) {
-    const auto j = static_cast<std::size_t>(
-        uniform_int(rng, static_cast<std::int64_t>(i), static_cast<std::int64_t>(cells.size()) - 1));
+    const auto j = static_cast<std::size_t>(uniform_int(
+        rng, static_cast<std::int64_t>(i), static_cast<std::int64_t>(cells.size()) - 1));
     std::swap(cells[i], cells[j]);
     inventory.place(cells[i], static_cast<int>(uniform_int(rng, 0, inventory.num_skus() - 1)));
   }
@@ -36,8 +37,9 @@ std::vector<Task> TaskStream::release(std::int64_t tick, Inventory& inventory, O
     for (const Cell c : inventory.empty_stations())
       if (!inventory.reserved(c)) stations.push_back(c);
     std::sort(stations.begin(), stations.end());  // the lists are unordered; draws must not be
-    const bool inbound_ok = !stations.empty() &&
-                            static_cast<int>(inventory.empty_storage().size()) > open.inbound_waiting;
+    const bool inbound_ok =
+        !stations.empty() &&
+        static_cast<int>(inventory.empty_storage().size()) > open.inbound_waiting;
     std::vector<int> outbound_skus;
     for (int k = 0; k < skus; ++k)
       if (inventory.stored(k) > open.outbound_waiting[static_cast<std::size_t>(k)])

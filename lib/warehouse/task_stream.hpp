@@ -7,8 +7,8 @@
 // and each new task is inbound with probability p_in. The SKU is uniform over the SKUs that can
 // serve the type: any SKU for inbound (which also needs an empty, unreserved station to put the
 // item on, and more empty storage cells than inbound tasks waiting to be stored), an SKU with more
-// stored items than outbound tasks waiting for one for outbound. If the drawn type cannot be served the other type is tried; if neither
-// can, release stops for this tick.
+// stored items than outbound tasks waiting for one for outbound. If the drawn type cannot be served
+// the other type is tried; if neither can, release stops for this tick.
 #include <cstdint>
 #include <vector>
 
