@@ -1,5 +1,6 @@
 #include "config.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -189,6 +190,11 @@ std::string RunSpec::key() const {
 
 ExperimentConfig load_config(const std::string& path, const AllocatorRegistry& allocators,
                              const PlannerRegistry& planners) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw_input_error(path, 0, "cannot open the config file");
+  if (fs::file_size(path, ec) > (16u << 20))
+    throw_input_error(path, 0, "the config file is larger than 16 MiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw_input_error(path, 0, "cannot open the config file");
   std::stringstream text;

@@ -198,3 +198,9 @@ TEST_CASE("map error: layout too small", "[maps][map_errors]") {
   CHECK_NOTHROW(m2m::make_layout("restricted", 14, 50));
   CHECK_THAT(error_of([] { m2m::make_layout("open", 5000, 50); }), Contains("too large"));
 }
+
+TEST_CASE("A device is not read as a map", "[maps][errors]") {
+  CHECK_THROWS_WITH(m2m::load_map_file("/dev/zero"),
+                    Catch::Matchers::Contains("/dev/zero") &&
+                        Catch::Matchers::Contains("not a regular file"));
+}

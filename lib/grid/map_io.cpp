@@ -389,6 +389,8 @@ LoadedMap load_map_file(const std::string& path, const MapOptions& options) {
   const fs::file_status st = fs::status(path, ec);
   if (!fs::exists(st)) throw_input_error(path, 0, "map file not found");
   if (fs::is_directory(st)) throw_input_error(path, 0, "is a directory, expected a map file");
+  // A device or pipe (/dev/zero) could be read forever: only regular files are maps.
+  if (!fs::is_regular_file(st)) throw_input_error(path, 0, "is not a regular file, expected a map file");
   const std::uintmax_t bytes = fs::file_size(path, ec);
   if (!ec && bytes > kMaxFileBytes)
     throw_input_error(path, 0,
