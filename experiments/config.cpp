@@ -222,6 +222,7 @@ ExperimentConfig parse_config(const std::string& yaml_text, const std::string& f
   r.read("window_ticks", c.window_ticks, 1, 1'000'000);
   r.read("pick_ticks", c.pick_ticks, 0, 10'000);
   r.read("place_ticks", c.place_ticks, 0, 10'000);
+  r.read("deadlock_breaking", c.deadlock_breaking);
   read_seeds(r, c);
   read_sweep(r, c, allocators);
   read_tasks(r, c);

@@ -33,6 +33,7 @@ struct ExperimentConfig {
   TaskStreamParams tasks;
   int pick_ticks = 0, place_ticks = 0;
   int window_ticks = 600;
+  bool deadlock_breaking = true;  // SimParams::deadlock_breaking
   // Optional reference numbers from the paper: paper[map][density][method] = throughput/min.
   nlohmann::json paper = nlohmann::json::object();
   nlohmann::json resolved;  // the config with every default filled in, echoed into results

@@ -56,6 +56,7 @@ nlohmann::json run_one(const RunSpec& spec, const ExperimentConfig& config,
   params.place_ticks = config.place_ticks;
   params.window_ticks = config.window_ticks;
   params.seed = spec.seed;
+  params.deadlock_breaking = config.deadlock_breaking;
   const auto it = config.method_params.find(spec.method);
   const YAML::Node method_params = it != config.method_params.end() ? it->second : YAML::Node();
   RunMetrics metrics;

@@ -78,6 +78,12 @@ TEST_CASE("Wrong type in a config", "[config][errors]") {
              Contains("'sweep.agents[0]'") && Contains("expected a robot count"));
 }
 
+TEST_CASE("A boolean that is not one", "[config][errors]") {
+  CHECK_THAT(error_of("deadlock_breaking: maybe\n"),
+             Contains("'deadlock_breaking'") && Contains("expected true or false"));
+  CHECK_FALSE(parse("deadlock_breaking: false\nsweep: {method: nearest}\n").deadlock_breaking);
+}
+
 TEST_CASE("Density outside (0, 1)", "[config][errors]") {
   CHECK_THAT(error_of("sweep: {density: [0.3, 1.5]}\n"),
              Contains("cfg.yaml:1") && Contains("'sweep.density[1]'") &&

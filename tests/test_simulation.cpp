@@ -159,3 +159,19 @@ TEST_CASE("Every registered allocator runs collision-free with valid allocations
     }
   }
 }
+
+TEST_CASE("Deadlock breaking can be switched off (DESIGN.md's failure rule alone)", "[sim]") {
+  static const Registries reg;
+  const Warehouse w(load_map_spec("restricted").grid);
+  auto allocator = reg.allocators.make("nearest", YAML::Node(), "test", "methods.nearest");
+  auto planner = reg.planners.make("pbs", YAML::Node(), "test", "planner");
+  SimParams p;
+  p.ticks = 400;
+  p.agents = 40;
+  p.deadlock_breaking = false;
+  Simulation sim(w, *allocator, *planner, p);
+  const RunMetrics m = sim.run();
+  CHECK(m.deadlock_exchanges == 0);
+  CHECK(m.fallback_plans == 0);
+  CHECK(m.collisions == 0);
+}

@@ -205,12 +205,12 @@ void Simulation::plan() {
       result = planner_.plan(problem, planner_.budget());
     }
   }
-  if (!result.success && break_deadlock()) {
+  if (!result.success && params_.deadlock_breaking && break_deadlock()) {
     problem.goals = goals = current_goals();
     result = planner_.plan(problem, planner_.budget());
   }
-  if (!result.success) {
-    ++metrics_.planner_failures;
+  if (!result.success) ++metrics_.planner_failures;
+  if (!result.success && params_.deadlock_breaking) {
     // Robots nearest their goals first: they are the likeliest to get them.
     std::vector<int> order(robots_.size());
     std::iota(order.begin(), order.end(), 0);

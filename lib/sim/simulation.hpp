@@ -34,6 +34,10 @@ struct SimParams {
   int place_ticks = 0;  // ticks spent placing
   int window_ticks = 600;
   std::uint64_t seed = 1;
+  // After the DESIGN.md retry, exchange tasks/destinations and fall back to a prioritized plan
+  // when PBS fails (sim/deadlock_breaking.hpp, mapf/prioritized_fallback.hpp). false: DESIGN.md
+  // §2 alone (keep the previous plan), as an ablation.
+  bool deadlock_breaking = true;
 };
 
 // A broken invariant of the run (invalid allocation, collision, illegal move): the run stops.
