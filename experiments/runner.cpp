@@ -57,6 +57,7 @@ nlohmann::json run_one(const RunSpec& spec, const ExperimentConfig& config,
   params.window_ticks = config.window_ticks;
   params.seed = spec.seed;
   params.deadlock_breaking = config.deadlock_breaking;
+  params.allocator_name = spec.method;
   const auto it = config.method_params.find(spec.method);
   const YAML::Node method_params = it != config.method_params.end() ? it->second : YAML::Node();
   RunMetrics metrics;

@@ -175,3 +175,32 @@ TEST_CASE("Deadlock breaking can be switched off (DESIGN.md's failure rule alone
   CHECK(m.fallback_plans == 0);
   CHECK(m.collisions == 0);
 }
+
+namespace {
+
+// Gives robot 0 a task that is not free: the simulation must stop the run.
+class BrokenAllocator : public Allocator {
+ public:
+  Allocation allocate(const AllocationProblem& problem, const Budget&, Rng&) override {
+    Allocation a;
+    a.sequences.resize(problem.robots.size());
+    if (!problem.tasks.empty()) a.sequences[0].push_back({problem.tasks[0].id + 100000, 0, 0});
+    return a;
+  }
+  nlohmann::json params() const override { return {}; }
+};
+
+}  // namespace
+
+TEST_CASE("An invalid allocation stops the run with an error naming the allocator", "[sim]") {
+  static const Registries reg;
+  const Warehouse w(load_map_spec("restricted").grid);
+  BrokenAllocator broken;
+  auto planner = reg.planners.make("pbs", YAML::Node(), "test", "planner");
+  SimParams p;
+  p.ticks = 10;
+  p.agents = 5;
+  p.allocator_name = "broken";
+  Simulation sim(w, broken, *planner, p);
+  CHECK_THROWS_WITH(sim.run(), Contains("allocator 'broken'") && Contains("not free"));
+}

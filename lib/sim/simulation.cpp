@@ -151,8 +151,8 @@ void Simulation::allocate() {
   metrics_.lns_iterations.add(static_cast<double>(allocation.iterations));
   const std::string error = check_allocation(problem, allocation);
   if (!error.empty())
-    throw SimulationError("tick " + std::to_string(tick_) +
-                          ": the allocator returned an invalid allocation: " + error);
+    throw SimulationError("tick " + std::to_string(tick_) + ": allocator '" +
+                          params_.allocator_name + "' returned an invalid allocation: " + error);
 
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     for (const Assignment& a : allocation.sequences[i]) {

@@ -12,6 +12,7 @@
 #include <map>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "alloc/allocator.hpp"
@@ -38,6 +39,7 @@ struct SimParams {
   // when PBS fails (sim/deadlock_breaking.hpp, mapf/prioritized_fallback.hpp). false: DESIGN.md
   // §2 alone (keep the previous plan), as an ablation.
   bool deadlock_breaking = true;
+  std::string allocator_name = "allocator";  // named in the error when an allocation is invalid
 };
 
 // A broken invariant of the run (invalid allocation, collision, illegal move): the run stops.
