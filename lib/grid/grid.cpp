@@ -52,6 +52,23 @@ void finalize_grid(Grid& grid) {
   }
 }
 
+std::vector<Cell> cells_nearest_first(const Grid& grid, Cell from, std::size_t limit) {
+  std::vector<Cell> out{from};
+  std::vector<char> seen(static_cast<std::size_t>(grid.size()), 0);
+  seen[static_cast<std::size_t>(from)] = 1;
+  std::array<Cell, 4> nb;
+  for (std::size_t head = 0; head < out.size() && out.size() < limit; ++head) {
+    const int k = grid.neighbors(out[head], nb);
+    for (int i = 0; i < k && out.size() < limit; ++i) {
+      const auto u = static_cast<std::size_t>(nb[static_cast<std::size_t>(i)]);
+      if (seen[u]) continue;
+      seen[u] = 1;
+      out.push_back(nb[static_cast<std::size_t>(i)]);
+    }
+  }
+  return out;
+}
+
 std::vector<std::string> grid_rows(const Grid& grid) {
   std::vector<std::string> rows(static_cast<std::size_t>(grid.height));
   for (int r = 0; r < grid.height; ++r)

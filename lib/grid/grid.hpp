@@ -42,6 +42,9 @@ struct Grid {
 // "storage", "station", "home" or "cell", for messages.
 const char* role_name(CellKind kind);
 
+// Passable cells in BFS order from `from` (itself first), at most `limit` of them.
+std::vector<Cell> cells_nearest_first(const Grid& grid, Cell from, std::size_t limit);
+
 // Builds the role lists from `cells`.
 void finalize_grid(Grid& grid);
 

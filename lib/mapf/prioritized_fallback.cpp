@@ -8,24 +8,6 @@
 
 namespace m2m {
 
-namespace {
-
-// Passable cells by BFS distance from `from` (itself first), at most `limit` of them.
-std::vector<Cell> nearest_cells(const Grid& grid, Cell from, std::size_t limit) {
-  std::vector<Cell> out{from};
-  std::unordered_set<Cell> seen{from};
-  std::array<Cell, 4> nb;
-  for (std::size_t head = 0; head < out.size() && out.size() < limit; ++head) {
-    const int k = grid.neighbors(out[head], nb);
-    for (int i = 0; i < k && out.size() < limit; ++i)
-      if (seen.insert(nb[static_cast<std::size_t>(i)]).second)
-        out.push_back(nb[static_cast<std::size_t>(i)]);
-  }
-  return out;
-}
-
-}  // namespace
-
 FallbackPlan plan_prioritized_fallback(const PlanningProblem& problem, std::vector<int> order,
                                        const Budget& budget, int max_candidates, int max_restarts) {
   const Stopwatch clock;
@@ -49,8 +31,8 @@ FallbackPlan plan_prioritized_fallback(const PlanningProblem& problem, std::vect
       Path path = astar.find_path(problem.starts[u], problem.goals[u], hard, none,
                                   SpaceTimeAStar::kNoWindow, &clock, budget.time_limit_s);
       if (path.empty()) {
-        for (const Cell c :
-             nearest_cells(grid, problem.starts[u], static_cast<std::size_t>(max_candidates))) {
+        for (const Cell c : cells_nearest_first(grid, problem.starts[u],
+                                                static_cast<std::size_t>(max_candidates))) {
           if (c != problem.starts[u] &&
               (goal_cells.count(c) || planned_cell[static_cast<std::size_t>(c)]))
             continue;

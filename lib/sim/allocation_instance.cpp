@@ -9,19 +9,6 @@
 
 namespace m2m {
 
-namespace {
-
-std::vector<Cell> unreserved_sorted(const Inventory& inventory, const std::vector<Cell>& cells) {
-  std::vector<Cell> out;
-  out.reserve(cells.size());
-  for (const Cell c : cells)
-    if (!inventory.reserved(c)) out.push_back(c);
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-}  // namespace
-
 AllocationProblem build_allocation_problem(const Grid& grid, const DistanceTable& dist,
                                            const Inventory& inventory, const SkuIndex* skus,
                                            const std::vector<RobotView>& robots,
@@ -49,12 +36,12 @@ AllocationProblem build_allocation_problem(const Grid& grid, const DistanceTable
       v.start_set = static_cast<int>(p.cell_sets.size());
       p.cell_sets.push_back(start_cells(*t, inventory));
       v.destination_set =
-          set_of(0, 0, [&] { return unreserved_sorted(inventory, inventory.empty_storage()); });
+          set_of(0, 0, [&] { return inventory.unreserved(inventory.empty_storage()); });
     } else {
-      v.start_set = set_of(
-          1, t->sku, [&] { return unreserved_sorted(inventory, inventory.storage_with(t->sku)); });
+      v.start_set =
+          set_of(1, t->sku, [&] { return inventory.unreserved(inventory.storage_with(t->sku)); });
       v.destination_set =
-          set_of(2, 0, [&] { return unreserved_sorted(inventory, inventory.empty_stations()); });
+          set_of(2, 0, [&] { return inventory.unreserved(inventory.empty_stations()); });
     }
     p.tasks.push_back(v);
   }

@@ -6,21 +6,11 @@ namespace m2m {
 
 namespace {
 
+// The nearest cell that is no goal yet. At most |taken| cells are taken, so the first
+// |taken| + 1 cells by distance hold a free one whenever the robot's component is that large.
 Cell nearest_free(const Grid& grid, Cell from, const std::unordered_set<Cell>& taken) {
-  std::vector<char> seen(static_cast<std::size_t>(grid.size()), 0);
-  std::vector<Cell> queue{from};
-  seen[static_cast<std::size_t>(from)] = 1;
-  std::array<Cell, 4> nb;
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const Cell c = queue[head];
+  for (const Cell c : cells_nearest_first(grid, from, taken.size() + 1))
     if (!taken.count(c)) return c;
-    const int k = grid.neighbors(c, nb);
-    for (int i = 0; i < k; ++i) {
-      if (seen[static_cast<std::size_t>(nb[i])]) continue;
-      seen[static_cast<std::size_t>(nb[i])] = 1;
-      queue.push_back(nb[i]);
-    }
-  }
   return from;  // every reachable cell is a goal: more robots than cells; PBS will fail
 }
 

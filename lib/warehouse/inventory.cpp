@@ -1,5 +1,6 @@
 #include "warehouse/inventory.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -71,6 +72,15 @@ void Inventory::reserve(Cell c, int task) {
 
 void Inventory::unreserve(Cell c, int task) {
   if (reserved_[idx(c)] == task) reserved_[idx(c)] = kNoTask;
+}
+
+std::vector<Cell> Inventory::unreserved(const std::vector<Cell>& cells, int task) const {
+  std::vector<Cell> out;
+  out.reserve(cells.size());
+  for (const Cell c : cells)
+    if (reserved_by(c) == kNoTask || reserved_by(c) == task) out.push_back(c);
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 double Inventory::fill_pct() const {

@@ -40,6 +40,9 @@ class Inventory {
   const std::vector<Cell>& empty_storage() const { return empty_storage_; }
   const std::vector<Cell>& empty_stations() const { return empty_stations_; }
 
+  // The cells of `cells` that no task other than `task` has reserved, in increasing order.
+  std::vector<Cell> unreserved(const std::vector<Cell>& cells, int task = kNoTask) const;
+
   int stored(int sku) const { return static_cast<int>(storage_with(sku).size()); }
   int stored_total() const { return stored_total_; }
   // Storage fill in percent (0..100), as the task stream's feedback control uses it.

@@ -13,16 +13,6 @@ bool free_for(const Task& task, const Inventory& inventory, Cell c) {
   return holder == kNoTask || holder == task.id;
 }
 
-std::vector<Cell> unreserved_sorted(const Task& task, const Inventory& inventory,
-                                    const std::vector<Cell>& cells) {
-  std::vector<Cell> out;
-  out.reserve(cells.size());
-  for (const Cell c : cells)
-    if (free_for(task, inventory, c)) out.push_back(c);
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 }  // namespace
 
 std::vector<Cell> start_cells(const Task& task, const Inventory& inventory) {
@@ -32,13 +22,13 @@ std::vector<Cell> start_cells(const Task& task, const Inventory& inventory) {
       return {task.origin};
     return {};
   }
-  return unreserved_sorted(task, inventory, inventory.storage_with(task.sku));
+  return inventory.unreserved(inventory.storage_with(task.sku), task.id);
 }
 
 std::vector<Cell> destination_cells(const Task& task, const Inventory& inventory) {
-  return unreserved_sorted(
-      task, inventory,
-      task.type == TaskType::Inbound ? inventory.empty_storage() : inventory.empty_stations());
+  return inventory.unreserved(
+      task.type == TaskType::Inbound ? inventory.empty_storage() : inventory.empty_stations(),
+      task.id);
 }
 
 bool is_valid_start(const Task& task, const Inventory& inventory, Cell c) {
