@@ -11,9 +11,9 @@ namespace m2m {
 
 namespace {
 
-// Destinations kept per (class, start) slot between rescans (16: fewest instructions at
-// M = N = 150 on 27x50 among 4, 8, 16, 32, measured with callgrind).
-constexpr int kSlotDestinations = 16;
+// A slot's destination order is sorted lazily in chunks of at least this many (the head of the
+// order is all that most repairs read).
+constexpr std::size_t kFirstSortedChunk = 32;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Candidate {
@@ -42,6 +42,17 @@ struct GreedyContext::Impl {
     int n;
     int slot;
   };
+  // A slot's destinations (q != p) by (service cost, q), computed on first use and sorted only as
+  // far as read. Shared by A_initial and every LNS repair of one allocation call, so a repair
+  // walks a sorted list instead of rescanning the destination set (the rescans were ~70% of an
+  // m2m run's greedy time, perf on restricted 60%).
+  struct SlotOrder {
+    bool built = false;
+    std::size_t sorted = 0;
+    std::vector<Candidate> order;
+  };
+  // The k-th destination of `slot` in order, or nullptr past the end.
+  const Candidate* destination(int slot, std::size_t k, const CostModel& model) const;
   int grid_size = 0;
   std::vector<DestClass> classes;
   std::vector<Slot> slots;
@@ -49,7 +60,36 @@ struct GreedyContext::Impl {
   std::vector<std::vector<TaskAt>> tasks_at;  // per pidx, ascending n
   std::vector<std::vector<int>> task_starts;  // per task, its pidx
   std::vector<int> allocatable;               // tasks with both sets non-empty
+  // Lazily filled caches: a context serves one allocation call on one thread.
+  mutable std::vector<SlotOrder> orders;  // per slot
 };
+
+const Candidate* GreedyContext::Impl::destination(int slot, std::size_t k,
+                                                  const CostModel& model) const {
+  SlotOrder& o = orders[static_cast<std::size_t>(slot)];
+  if (!o.built) {
+    const Slot& info = slots[static_cast<std::size_t>(slot)];
+    const DestClass& dc = classes[static_cast<std::size_t>(info.dclass)];
+    const std::vector<Cell>& cells = *dc.cells;
+    o.order.reserve(cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const Cell q = cells[i];
+      if (q == info.p) continue;
+      o.order.push_back({model.service_from(model.d(q, info.p), info.start_term + dc.term[i]), q});
+    }
+    o.built = true;
+  }
+  if (k >= o.order.size()) return nullptr;
+  if (k >= o.sorted) {
+    // The sorted prefix holds the least elements, so sorting the least of the rest extends it.
+    const std::size_t upto = std::min(o.order.size(), std::max({2 * o.sorted, kFirstSortedChunk, k + 1}));
+    const auto first = o.order.begin() + static_cast<std::ptrdiff_t>(o.sorted);
+    std::partial_sort(first, o.order.begin() + static_cast<std::ptrdiff_t>(upto), o.order.end(),
+                      lex_less);
+    o.sorted = upto;
+  }
+  return &o.order[k];
+}
 
 GreedyContext::GreedyContext(const CostModel& model)
     : model_(&model), impl_(std::make_unique<Impl>()) {
@@ -110,6 +150,7 @@ GreedyContext::GreedyContext(const CostModel& model)
       c.task_starts[n].push_back(pidx);
     }
   }
+  c.orders.resize(c.slots.size());
 }
 
 GreedyContext::~GreedyContext() = default;
@@ -207,10 +248,9 @@ class GreedyRun {
     std::uint32_t stamp = 0;
   };
   struct SlotState {
-    std::array<Candidate, kSlotDestinations> best;
-    std::uint8_t len = 0, head = 0;
-    bool complete = false;
-    bool valid = false;  // best[head] is an unused destination
+    std::uint32_t head = 0;  // position in the slot's destination order
+    bool valid = false;      // the destination at head is unused
+    Candidate best{};        // the destination at head, when valid
   };
 
   // "a after b" in (cost, m, n, p, q) order: the heap's comparator, so the top is the minimum.
@@ -227,42 +267,18 @@ class GreedyRun {
   // Moves a slot's head to its cheapest unused destination by (service cost, q).
   void refresh_slot(int slot) {
     SlotState& s = slots_[static_cast<std::size_t>(slot)];
-    for (;;) {
-      while (s.head < s.len && used(s.best[s.head].q)) ++s.head;
-      if (s.head < s.len) {
-        s.valid = true;
-        return;
-      }
-      if (s.complete) {
+    for (;; ++s.head) {
+      const Candidate* c = c_.destination(slot, s.head, model_);
+      if (c == nullptr) {
         s.valid = false;
         return;
       }
-      rescan(slot, s);
-    }
-  }
-
-  void rescan(int slot, SlotState& s) {
-    const GreedyContext::Impl::Slot& info = c_.slots[static_cast<std::size_t>(slot)];
-    const auto& dc = c_.classes[static_cast<std::size_t>(info.dclass)];
-    const std::vector<Cell>& cells = *dc.cells;
-    s.len = 0;
-    s.head = 0;
-    std::size_t valid = 0;
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      const Cell q = cells[i];
-      if (q == info.p || used(q)) continue;
-      ++valid;
-      const Candidate cand{model_.service_from(model_.d(q, info.p), info.start_term + dc.term[i]),
-                           q};
-      if (s.len == kSlotDestinations && !lex_less(cand, s.best[s.len - 1])) continue;
-      int k = s.len < kSlotDestinations ? s.len++ : s.len - 1;
-      while (k > 0 && lex_less(cand, s.best[static_cast<std::size_t>(k - 1)])) {
-        s.best[static_cast<std::size_t>(k)] = s.best[static_cast<std::size_t>(k - 1)];
-        --k;
+      if (!used(c->q)) {
+        s.valid = true;
+        s.best = *c;
+        return;
       }
-      s.best[static_cast<std::size_t>(k)] = cand;
     }
-    s.complete = valid <= static_cast<std::size_t>(kSlotDestinations);
   }
 
   // Start cell i: the least (service cost, task) over the open tasks that may start there.
@@ -276,8 +292,8 @@ class GreedyRun {
       if (done_[static_cast<std::size_t>(ta.n)]) continue;
       const SlotState& s = slots_[static_cast<std::size_t>(ta.slot)];
       if (!s.valid) continue;
-      if (s.best[s.head].cost < best_cost_[i]) {
-        best_cost_[i] = s.best[s.head].cost;
+      if (s.best.cost < best_cost_[i]) {
+        best_cost_[i] = s.best.cost;
         best_task_[ii] = ta.n;
         best_slot_[ii] = ta.slot;
       }
@@ -312,7 +328,7 @@ class GreedyRun {
     const auto bu = static_cast<std::size_t>(bi);
     const SlotState& s = slots_[static_cast<std::size_t>(best_slot_[bu])];
     global_.push_back({best, m, best_task_[bu], c_.starts[static_cast<std::size_t>(active_[bu])],
-                       s.best[s.head].q, r.stamp});
+                       s.best.q, r.stamp});
     return true;
   }
 
@@ -331,7 +347,7 @@ class GreedyRun {
       dirty_.push_back(local_[static_cast<std::size_t>(pidx)]);
     for (const int slot : active_slots_) {
       SlotState& st = slots_[static_cast<std::size_t>(slot)];
-      if (st.valid && used(st.best[st.head].q)) {
+      if (st.valid && used(st.best.q)) {
         refresh_slot(slot);
         dirty_.push_back(
             local_[static_cast<std::size_t>(c_.slots[static_cast<std::size_t>(slot)].pidx)]);

@@ -10,10 +10,11 @@
 // then lowest start cell, then lowest destination cell.
 //
 // The 4-D tensor is never built. What is kept (and only what a commit changes is updated):
-//  - per slot (destination class, start p) the K best destinations by (service cost, q), found by
-//    one scan of the class's destination set and refilled by a rescan once all K are used. The
-//    service cost C_SD[p, q] + terms does not depend on the robot, so a slot is shared by all
-//    robots and all tasks of the class (class = destination set, plus type and SKU for wSKU);
+//  - per slot (destination class, start p) its destinations by (service cost, q), computed once
+//    per allocation call and sorted lazily as far as read; a greedy run keeps a head per slot at
+//    the cheapest unused one. The service cost C_SD[p, q] + terms does not depend on the robot,
+//    so a slot is shared by all robots and all tasks of the class (class = destination set, plus
+//    type and SKU for wSKU), and by every repair of the LNS;
 //  - per start cell p its best (service cost, task) over the open tasks that may start at p
 //    (+inf once p is used): the robot-independent half of every quadruple through p;
 //  - C_AS as a dense Eigen array (start cells x robots), a column recomputed when its robot's
