@@ -44,7 +44,8 @@ if(M2M_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Git revision, echoed into every results file.
+# Git revision, echoed into every results file. Defined on the two files that print it only, so a
+# new revision recompiles those two and not the whole tree.
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE M2M_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT M2M_GIT)
@@ -59,12 +60,14 @@ target_include_directories(m2m PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 get_target_property(NANOFLANN_INC nanoflann::nanoflann INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(m2m SYSTEM PUBLIC ${NANOFLANN_INC})
 target_link_libraries(m2m PUBLIC Eigen3::Eigen ${M2M_YAML} nlohmann_json::nlohmann_json Threads::Threads)
-target_compile_definitions(m2m PUBLIC M2M_VERSION="${PROJECT_VERSION}" M2M_GIT="${M2M_GIT}")
 
 # The experiment runner (config -> sweep -> runs -> results) is a library of its own so that tests
 # link it; the `m2m` command is experiments/main.cpp on top.
 file(GLOB M2M_EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/experiments/*.cpp)
 list(REMOVE_ITEM M2M_EXPERIMENT_SOURCES ${CMAKE_SOURCE_DIR}/experiments/main.cpp)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/experiments/results.cpp
+                            ${CMAKE_SOURCE_DIR}/experiments/main.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "M2M_VERSION=\"${PROJECT_VERSION}\";M2M_GIT=\"${M2M_GIT}\"")
 add_library(m2m_experiments STATIC ${M2M_EXPERIMENT_SOURCES})
 target_include_directories(m2m_experiments PUBLIC ${CMAKE_SOURCE_DIR}/experiments)
 target_link_libraries(m2m_experiments PUBLIC m2m)
@@ -86,6 +89,11 @@ target_compile_definitions(m2m_tests PRIVATE M2M_MAPS_DIR="${M2M_MAPS_DIR}"
                            M2M_SOURCE_DIR="${CMAKE_SOURCE_DIR}" M2M_CLI="$<TARGET_FILE:m2m_cli>")
 add_dependencies(m2m_tests m2m_cli)
 catch_discover_tests(m2m_tests)
+# Issue 6: a 4-shard sweep through a real single-node Slurm that the script starts itself on
+# loopback; it exits 77 (skipped) when slurm-wlm and munge cannot be installed or run.
+add_test(NAME slurm_sweep
+         COMMAND ${CMAKE_SOURCE_DIR}/scripts/slurm/test_slurm.sh $<TARGET_FILE:m2m_cli>)
+set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 360 LABELS slurm)
 
 if(M2M_BUILD_BENCH)
   find_package(benchmark REQUIRED)

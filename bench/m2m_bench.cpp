@@ -36,23 +36,8 @@ AllocationInstance& instance(const std::string& spec, int m, int n, std::uint64_
       spec + "/" + std::to_string(m) + "/" + std::to_string(n) + "/" + std::to_string(seed);
   auto& slot = cache[key];
   if (slot) return *slot;
-  const int homes = static_cast<int>(load_map_spec(spec).grid.homes.size());
-  slot = std::make_unique<AllocationInstance>(
-      make_allocation_instance(spec, std::min(m, homes), n, 0.3, seed));
+  slot = std::make_unique<AllocationInstance>(make_allocation_instance(spec, m, n, 0.3, seed));
   AllocationInstance& in = *slot;
-  if (m > homes) {
-    std::vector<Cell> free_cells;
-    for (Cell c = 0; c < in.grid->size(); ++c)
-      if (in.grid->kind(c) == CellKind::Free) free_cells.push_back(c);
-    Rng rng(derive_seed(seed, 99));
-    for (int i = 0; i < m - homes; ++i) {
-      const auto j = static_cast<std::size_t>(
-          uniform_int(rng, i, static_cast<std::int64_t>(free_cells.size()) - 1));
-      std::swap(free_cells[static_cast<std::size_t>(i)], free_cells[j]);
-      const Cell c = free_cells[static_cast<std::size_t>(i)];
-      in.problem.robots.push_back({c, kNoTask, c, 0});
-    }
-  }
   in.dist->build_endpoint_rows();
   for (const auto& r : in.problem.robots) (void)(*in.dist)(r.cell, in.grid->storage.front());
   return in;

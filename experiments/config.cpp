@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "grid/layouts.hpp"
+#include "sim/robot_starts.hpp"
 #include "util/input_error.hpp"
 #include "util/param_reader.hpp"
 
@@ -173,11 +174,13 @@ void check_maps(ExperimentConfig& c) {
       throw InputError(c.file + ": 'sweep.map': " + e.what());
     }
     for (const int a : c.agents)
-      if (a > static_cast<int>(loaded.grid.homes.size()))
+      if (a > robot_capacity(loaded.grid))
         throw_input_error(c.file, 0,
                           "'sweep.agents': " + std::to_string(a) + " robots do not fit the " +
-                              std::to_string(loaded.grid.homes.size()) + " home cells of map '" +
-                              spec + "'");
+                              std::to_string(loaded.grid.homes.size()) + " home cells and " +
+                              std::to_string(robot_capacity(loaded.grid) -
+                                             static_cast<int>(loaded.grid.homes.size())) +
+                              " free travel cells of map '" + spec + "'");
   }
 }
 

@@ -13,6 +13,7 @@
 #include "results.hpp"
 #include "sim/simulation.hpp"
 #include "util/budget.hpp"
+#include "util/input_error.hpp"
 
 namespace m2m {
 
@@ -31,6 +32,24 @@ std::string format_seconds(double s) {
     std::snprintf(buf, sizeof buf, "%.1fs", s);
   }
   return buf;
+}
+
+// The first setting that differs between the results file's config and this sweep's, among those
+// that decide a run's outcome (everything but the sweep's extent, its name, output and the
+// paper's reference numbers; a method's parameters only where both have the method), or "".
+std::string differing_setting(const nlohmann::json& previous, const nlohmann::json& current) {
+  static const std::set<std::string> extent{"name", "output", "paper", "seeds", "sweep", "methods"};
+  for (const auto& [key, value] : current.items()) {
+    if (extent.count(key)) continue;
+    if (!previous.contains(key) || previous[key] != value) return key;
+  }
+  for (const auto& [key, value] : previous.items())
+    if (!extent.count(key) && !current.contains(key)) return key;
+  if (previous.contains("methods") && current.contains("methods"))
+    for (const auto& [method, params] : current["methods"].items())
+      if (previous["methods"].contains(method) && previous["methods"][method] != params)
+        return "methods." + method;
+  return "";
 }
 
 }  // namespace
@@ -92,8 +111,19 @@ SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& opti
   std::set<std::string> done_keys;
   if (options.resume && !output.empty() && std::filesystem::exists(output)) {
     const nlohmann::json previous = read_results(output);  // kept alive for the loop
+    // Runs of other settings must not mix in; runs outside this sweep (or shard) are left out.
+    const std::string differs =
+        differing_setting(previous.value("config", nlohmann::json::object()), config.resolved);
+    if (!differs.empty())
+      throw_input_error(output, 0,
+                        "cannot resume: its runs were made with a different '" + differs +
+                            "' than " + config.file + " sets; write to another output");
+    std::set<std::string> wanted;
+    for (const RunSpec& r : runs) wanted.insert(r.key());
     for (const auto& r : previous["runs"])
-      if (r.value("status", "") == "ok" && done_keys.insert(run_key(r)).second) done.push_back(r);
+      if (r.value("status", "") == "ok" && wanted.count(run_key(r)) &&
+          done_keys.insert(run_key(r)).second)
+        done.push_back(r);
   }
   std::vector<RunSpec> todo;
   for (const RunSpec& r : runs)

@@ -2,7 +2,10 @@
 // Runs the sweep of a config (DESIGN.md §4): every RunSpec on `jobs` worker threads (each run
 // single-threaded and independent; a map's Warehouse, with its distance table, built once and
 // shared read-only). The results file is rewritten atomically after every finished run, so a
-// finished run is never lost; `resume` skips the runs the file already holds as finished.
+// finished run is never lost; `resume` skips the runs of this sweep (and shard) the file already
+// holds as finished, keeps only those, and refuses (InputError) when the file's runs were made with
+// other settings (ticks, tasks, planner, a method's parameters, ...). So a sweep can be extended
+// (more seeds, maps, methods) and a sweep can start from another's matching runs.
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>

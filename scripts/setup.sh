@@ -14,20 +14,31 @@ packages=(
   libbenchmark-dev                   # micro-benchmarks
   python3                            # test helpers
 )
+# The Slurm integration test (ctest slurm_sweep, scripts/slurm/test_slurm.sh) runs a private
+# single-node cluster; where these cannot be installed, that one test is skipped, not failed.
+optional=(slurm-wlm munge)
 if [[ "${1:-}" == "--plots" ]]; then
   packages+=(python3-matplotlib python3-scipy)
 fi
 
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [[ ${#missing[@]} -eq 0 ]]; then
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
+
+missing=() missing_optional=()
+for p in "${packages[@]}"; do installed "$p" || missing+=("$p"); done
+for p in "${optional[@]}"; do installed "$p" || missing_optional+=("$p"); done
+if [[ ${#missing[@]} -eq 0 && ${#missing_optional[@]} -eq 0 ]]; then
   exit 0
 fi
-echo "setup: installing ${missing[*]}" >&2
 SUDO=""
 if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+if [[ ${#missing[@]} -gt 0 ]]; then
+  echo "setup: installing ${missing[*]}" >&2
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+if [[ ${#missing_optional[@]} -gt 0 ]]; then
+  echo "setup: installing ${missing_optional[*]} (optional: the Slurm test)" >&2
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing_optional[@]}" >/dev/null ||
+    echo "setup: could not install ${missing_optional[*]}; the Slurm test will be skipped" >&2
+fi

@@ -91,9 +91,13 @@ TEST_CASE("Density outside (0, 1)", "[config][errors]") {
   CHECK_THAT(error_of("sweep: {density: 0}\n"), Contains("expected a density in (0, 1)"));
 }
 
-TEST_CASE("More agents than home cells", "[config][errors]") {
-  CHECK_THAT(error_of("sweep: {map: [restricted], agents: [94], method: [nearest]}\n"),
-             Contains("'sweep.agents'") && Contains("94 robots do not fit the 93 home cells"));
+TEST_CASE("More agents than home and free cells", "[config][errors]") {
+  // 94 robots fit (the 94th parks on a free travel cell); 301 do not.
+  CHECK(parse("sweep: {map: [restricted], agents: [94], method: [nearest]}\n").agents ==
+        std::vector<int>{94});
+  CHECK_THAT(error_of("sweep: {map: [restricted], agents: [301], method: [nearest]}\n"),
+             Contains("'sweep.agents'") &&
+                 Contains("301 robots do not fit the 93 home cells and 207 free travel cells"));
 }
 
 TEST_CASE("Unknown map or method name", "[config][errors]") {

@@ -168,3 +168,47 @@ TEST_CASE("one-to-one equals brute force and never reserves a cell twice", "[lns
     CHECK(m2m::check_allocation(w.problem, m2m::to_allocation(one, all)) == "");
   }
 }
+
+TEST_CASE("one-to-one ablation rules: shared pairs wait, kept pairs stay", "[lnspbs]") {
+  World w = make_world(3, 5);
+  add_task(w.problem, 5, {0, 14}, {4, 10});
+  add_task(w.problem, 2, {0}, {4, 1});
+  SECTION("shared: a task whose best pair an earlier task holds waits") {
+    World v = make_world(3, 5);
+    add_task(v.problem, 5, {0, 14}, {1, 4});
+    add_task(v.problem, 2, {0}, {1, 4});
+    // Task 2 takes (0, 1). Task 5's own best is (0, 1) too (distance 1): it waits, where the
+    // exclusive rule gives it the best pair left, (14, 4) at distance 2.
+    const m2m::OneToOneProblem shared =
+        m2m::convert_one_to_one(v.problem, m2m::ConversionRule::Shared);
+    REQUIRE(shared.tasks.size() == 1);
+    CHECK(std::tie(shared.tasks[0].id, shared.tasks[0].start, shared.tasks[0].destination) ==
+          std::tuple{2, 0, 1});
+    const m2m::OneToOneProblem exclusive = m2m::convert_one_to_one(v.problem);
+    REQUIRE(exclusive.tasks.size() == 2);
+    CHECK(std::tie(exclusive.tasks[1].id, exclusive.tasks[1].start,
+                   exclusive.tasks[1].destination) == std::tuple{5, 14, 4});
+  }
+  SECTION("once: a kept pair survives a better pair appearing") {
+    m2m::KeptPairs kept;
+    m2m::OneToOneProblem one = m2m::convert_one_to_one(w.problem, m2m::ConversionRule::Once, &kept);
+    REQUIRE(one.tasks.size() == 2);
+    CHECK(kept == m2m::KeptPairs{{2, {0, 1}}, {5, {14, 4}}});
+    // Task 2 is gone (allocated); task 5 now could take (0, 4) or (14, 4): it keeps (14, 4)
+    // even when a closer destination 9 appears, where Exclusive takes (14, 9).
+    m2m::AllocationProblem next = w.problem;
+    next.tasks.erase(next.tasks.begin() + 1);
+    next.cell_sets[1] = {4, 9, 10};
+    one = m2m::convert_one_to_one(next, m2m::ConversionRule::Once, &kept);
+    REQUIRE(one.tasks.size() == 1);
+    CHECK(std::tie(one.tasks[0].start, one.tasks[0].destination) == std::tuple{14, 4});
+    CHECK(kept == m2m::KeptPairs{{5, {14, 4}}});
+    const m2m::OneToOneProblem fresh = m2m::convert_one_to_one(next);
+    CHECK(std::tie(fresh.tasks[0].start, fresh.tasks[0].destination) == std::tuple{14, 9});
+    // A kept cell that leaves the task's set forces a fresh conversion.
+    next.cell_sets[1] = {9, 10};
+    one = m2m::convert_one_to_one(next, m2m::ConversionRule::Once, &kept);
+    CHECK(std::tie(one.tasks[0].start, one.tasks[0].destination) == std::tuple{14, 9});
+    CHECK(kept == m2m::KeptPairs{{5, {14, 9}}});
+  }
+}

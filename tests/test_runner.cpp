@@ -110,6 +110,37 @@ TEST_CASE("Resume skips finished runs and repeats none", "[runner]") {
   fs::remove_all(d);
 }
 
+TEST_CASE("Resume extends a sweep and refuses runs made with other settings", "[runner]") {
+  const fs::path d = temp_dir("resume_settings");
+  const std::string out = (d / "r.json").string();
+  // One seed, then the same sweep with two seeds and a name of its own: the first run is reused,
+  // and the file ends equal to a fresh two-seed sweep.
+  std::string one_seed = kSweep;
+  one_seed.replace(one_seed.find("seeds: [1, 2]"), 13, "seeds: [1]");
+  sweep(config(one_seed), out, 1);
+  std::string renamed = kSweep;
+  renamed.replace(renamed.find("runner-test"), 11, "other-name");
+  const SweepOutcome extended = sweep(config(renamed), out, 1, 1, 1, true);
+  CHECK(extended.runs_skipped == 2);
+  CHECK(extended.runs_done == 2);
+  const SweepOutcome fresh = sweep(config(renamed), (d / "fresh.json").string(), 1);
+  CHECK(without_timings(read_results(out)) == without_timings(fresh.document));
+  // Runs of the file outside the sweep (here: density 0.6) are left out.
+  std::string narrower = kSweep;
+  narrower.replace(narrower.find("[0.3, 0.6]"), 10, "[0.3]");
+  const SweepOutcome narrowed = sweep(config(narrower), out, 1, 1, 1, true);
+  CHECK(narrowed.runs_done == 0);
+  CHECK(read_results(out)["runs"].size() == 2);
+  // Other ticks: the file's runs cannot be reused.
+  std::string longer = kSweep;
+  longer.replace(longer.find("ticks: 150"), 10, "ticks: 160");
+  CHECK_THROWS_WITH(sweep(config(longer), out, 1, 1, 1, true),
+                    Catch::Matchers::Contains("r.json") &&
+                        Catch::Matchers::Contains("cannot resume: its runs were made with a "
+                                                  "different 'ticks'"));
+  fs::remove_all(d);
+}
+
 TEST_CASE("A deliberately worse result fails the regression check", "[runner]") {
   const ExperimentConfig c = config(kSweep);
   const SweepOutcome s = sweep(c, "", 1);
@@ -134,9 +165,10 @@ TEST_CASE("A deliberately worse result fails the regression check", "[runner]") 
 
 namespace {
 
-// Starts `m2m run` and kills it with SIGKILL once `lines` run summaries have appeared on its
-// stdout (event-driven: no sleeping, no timing). Returns the exit status of the child.
-int run_and_kill(const std::string& config_path, const std::string& out, int lines) {
+// Starts `m2m run` and sends it `signal` once `lines` run summaries have appeared on its stdout
+// (event-driven: no sleeping, no timing). Returns the exit status of the child.
+int run_and_kill(const std::string& config_path, const std::string& out, int lines,
+                 int signal = SIGKILL) {
   int fds[2];
   REQUIRE(::pipe(fds) == 0);
   const pid_t pid = ::fork();
@@ -154,7 +186,9 @@ int run_and_kill(const std::string& config_path, const std::string& out, int lin
   char buf[1024];
   int seen = 0;
   while (seen < lines && std::fgets(buf, sizeof buf, child_out)) ++seen;
-  ::kill(pid, SIGKILL);
+  ::kill(pid, signal);
+  while (std::fgets(buf, sizeof buf, child_out)) {  // drain until the child exits
+  }
   int status = 0;
   ::waitpid(pid, &status, 0);
   std::fclose(child_out);
@@ -183,5 +217,30 @@ TEST_CASE("A sweep killed with SIGKILL resumes to the uninterrupted result", "[r
     CHECK(resumed.runs_skipped + resumed.runs_done == 4);
     CHECK(without_timings(read_results(out)) == without_timings(full.document));
   }
+  fs::remove_all(d);
+}
+
+TEST_CASE("SIGINT finishes the run in progress, writes it, and exits cleanly", "[runner][crash]") {
+  const fs::path d = temp_dir("sigint");
+  const std::string cfg = (d / "sweep.yaml").string();
+  // Longer runs than kSweep's, so that the signal lands while the second run is in progress.
+  std::string longer = kSweep;
+  longer.replace(longer.find("ticks: 150"), 10, "ticks: 900");
+  std::ofstream(cfg) << longer;
+  const std::string out = (d / "i.json").string();
+  const int status = run_and_kill(cfg, out, 1, SIGINT);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);  // "stopped early: rerun with --resume to finish"
+  const nlohmann::json partial = read_results(out);
+  CHECK(partial["runs"].size() >= 1);
+  CHECK(partial["runs"].size() < 4);
+  for (const auto& r : partial["runs"]) CHECK(r["status"] == "ok");
+  for (const auto& e : fs::directory_iterator(d))
+    CHECK(e.path().string().find(".tmp.") == std::string::npos);
+  const ExperimentConfig c = config(longer);
+  const SweepOutcome resumed = sweep(c, out, 1, 1, 1, true);
+  CHECK(resumed.runs_skipped + resumed.runs_done == 4);
+  const SweepOutcome full = sweep(c, (d / "full.json").string(), 1);
+  CHECK(without_timings(read_results(out)) == without_timings(full.document));
   fs::remove_all(d);
 }

@@ -12,7 +12,7 @@ class LnsPbsAllocator : public Allocator {
   LnsPbsAllocator(const LnsPbsParams& params, nlohmann::json echo)
       : params_(params), echo_(std::move(echo)) {}
   Allocation allocate(const AllocationProblem& problem, const Budget& budget, Rng& rng) override {
-    return allocate_lns_pbs(problem, params_, budget, rng);
+    return allocate_lns_pbs(problem, params_, budget, rng, &kept_);
   }
   Budget budget() const override { return params_.budget; }
   nlohmann::json params() const override { return echo_; }
@@ -21,6 +21,7 @@ class LnsPbsAllocator : public Allocator {
  private:
   LnsPbsParams params_;
   nlohmann::json echo_;
+  KeptPairs kept_;  // ConversionRule::Once only
 };
 
 class CentralAllocator : public Allocator {
@@ -43,6 +44,10 @@ void register_baseline_allocators(AllocatorRegistry& registry) {
                   reader.read("beta", p.beta, 1, 100);
                   reader.read("remove", p.remove, 1, 1000);
                   reader.read("budget", p.budget);
+                  std::string conversion = "exclusive";
+                  reader.read("conversion", conversion, {"exclusive", "shared", "once"});
+                  if (conversion == "shared") p.conversion = ConversionRule::Shared;
+                  if (conversion == "once") p.conversion = ConversionRule::Once;
                   return std::make_unique<LnsPbsAllocator>(p, reader.echo());
                 }});
   registry.add({"central",

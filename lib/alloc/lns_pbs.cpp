@@ -296,9 +296,9 @@ LnsResult improve_lns_pbs(const OneToOneProblem& problem, Sequences initial, int
 }
 
 Allocation allocate_lns_pbs(const AllocationProblem& problem, const LnsPbsParams& params,
-                            const Budget& budget, Rng& rng) {
+                            const Budget& budget, Rng& rng, KeptPairs* kept) {
   const Stopwatch clock;
-  OneToOneProblem one = convert_one_to_one(problem);
+  OneToOneProblem one = convert_one_to_one(problem, params.conversion, kept);
   // The configured beta applies where it is below the problem's.
   const int cut = std::max(0, problem.beta - params.beta);
   for (auto& r : one.robots) r.capacity = std::max(0, r.capacity - cut);

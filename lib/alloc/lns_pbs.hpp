@@ -34,6 +34,7 @@ struct LnsPbsParams {
   int beta = 3;    // maximum sequence length, the committed task included
   int remove = 2;  // tasks removed per LNS iteration (Shaw)
   Budget budget{100, 1.0};
+  ConversionRule conversion = ConversionRule::Exclusive;  // others: ablations (one_to_one.hpp)
 };
 
 // Flowtime of one robot's sequence, and of all sequences.
@@ -63,6 +64,6 @@ LnsResult improve_lns_pbs(const OneToOneProblem& problem, Sequences initial, int
 
 // The whole method on an allocation problem: conversion, step 1, step 2.
 Allocation allocate_lns_pbs(const AllocationProblem& problem, const LnsPbsParams& params,
-                            const Budget& budget, Rng& rng);
+                            const Budget& budget, Rng& rng, KeptPairs* kept = nullptr);
 
 }  // namespace m2m

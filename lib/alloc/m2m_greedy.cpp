@@ -82,7 +82,8 @@ const Candidate* GreedyContext::Impl::destination(int slot, std::size_t k,
   if (k >= o.order.size()) return nullptr;
   if (k >= o.sorted) {
     // The sorted prefix holds the least elements, so sorting the least of the rest extends it.
-    const std::size_t upto = std::min(o.order.size(), std::max({2 * o.sorted, kFirstSortedChunk, k + 1}));
+    const std::size_t upto =
+        std::min(o.order.size(), std::max({2 * o.sorted, kFirstSortedChunk, k + 1}));
     const auto first = o.order.begin() + static_cast<std::ptrdiff_t>(o.sorted);
     std::partial_sort(first, o.order.begin() + static_cast<std::ptrdiff_t>(upto), o.order.end(),
                       lex_less);

@@ -5,7 +5,16 @@
 
 namespace m2m {
 
-OneToOneProblem convert_one_to_one(const AllocationProblem& problem) {
+namespace {
+
+bool contains(const std::vector<Cell>& sorted, Cell c) {
+  return std::binary_search(sorted.begin(), sorted.end(), c);
+}
+
+}  // namespace
+
+OneToOneProblem convert_one_to_one(const AllocationProblem& problem, ConversionRule rule,
+                                   KeptPairs* kept) {
   OneToOneProblem out;
   out.dist = problem.dist;
   for (const RobotView& r : problem.robots) {
@@ -18,6 +27,7 @@ OneToOneProblem convert_one_to_one(const AllocationProblem& problem) {
   for (const auto& set : problem.cell_sets)
     if (!set.empty()) cells = std::max(cells, set.back() + 1);
   std::vector<char> used(static_cast<std::size_t>(cells), 0);
+  const auto is_used = [&](Cell c) { return used[static_cast<std::size_t>(c)] != 0; };
 
   std::vector<std::size_t> order(problem.tasks.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -25,16 +35,40 @@ OneToOneProblem convert_one_to_one(const AllocationProblem& problem) {
     return problem.tasks[a].id < problem.tasks[b].id;
   });
 
+  // Once: the kept pairs of tasks still free and still valid come first; the others are dropped.
+  std::vector<char> placed(problem.tasks.size(), 0);
+  std::vector<std::pair<Cell, Cell>> pair_of(problem.tasks.size());
+  if (rule == ConversionRule::Once && kept != nullptr) {
+    KeptPairs still;
+    for (const std::size_t n : order) {
+      const FreeTaskView& task = problem.tasks[n];
+      const auto it = kept->find(task.id);
+      if (it == kept->end()) continue;
+      const auto [s, d] = it->second;
+      if (is_used(s) || is_used(d) ||
+          !contains(problem.cell_sets[static_cast<std::size_t>(task.start_set)], s) ||
+          !contains(problem.cell_sets[static_cast<std::size_t>(task.destination_set)], d))
+        continue;
+      used[static_cast<std::size_t>(s)] = used[static_cast<std::size_t>(d)] = 1;
+      placed[n] = 1;
+      pair_of[n] = it->second;
+      still.emplace(task.id, it->second);
+    }
+    kept->swap(still);
+  }
+
   const DistanceTable& dist = *problem.dist;
+  const bool exclusive_search = rule != ConversionRule::Shared;
   std::vector<Cell> starts, destinations;
   for (const std::size_t n : order) {
+    if (placed[n]) continue;
     const FreeTaskView& task = problem.tasks[n];
     starts.clear();
     destinations.clear();
     for (const Cell s : problem.cell_sets[static_cast<std::size_t>(task.start_set)])
-      if (!used[static_cast<std::size_t>(s)]) starts.push_back(s);
+      if (!exclusive_search || !is_used(s)) starts.push_back(s);
     for (const Cell d : problem.cell_sets[static_cast<std::size_t>(task.destination_set)])
-      if (!used[static_cast<std::size_t>(d)]) destinations.push_back(d);
+      if (!exclusive_search || !is_used(d)) destinations.push_back(d);
     // Destinations outside, so the inner loop reads one distance row; ties are then broken
     // explicitly to the lowest start, then the lowest destination. Unreachable pairs never win.
     int best = DistanceTable::kUnreachable;
@@ -50,11 +84,18 @@ OneToOneProblem convert_one_to_one(const AllocationProblem& problem) {
           best_d = d;
         }
       }
-    if (best_s == kNoCell) continue;  // no valid pair: the task waits
+    if (best_s == kNoCell) continue;                   // no valid pair: the task waits
+    if (is_used(best_s) || is_used(best_d)) continue;  // Shared: an earlier task holds a cell
     used[static_cast<std::size_t>(best_s)] = 1;
     used[static_cast<std::size_t>(best_d)] = 1;
-    out.tasks.push_back({task.id, best_s, best_d, task.release_tick});
+    placed[n] = 1;
+    pair_of[n] = {best_s, best_d};
+    if (rule == ConversionRule::Once && kept != nullptr) kept->emplace(task.id, pair_of[n]);
   }
+  for (const std::size_t n : order)  // in id order, whatever the order of conversion
+    if (placed[n])
+      out.tasks.push_back({problem.tasks[n].id, pair_of[n].first, pair_of[n].second,
+                           problem.tasks[n].release_tick});
   return out;
 }
 

@@ -7,7 +7,17 @@
 // smallest d(s, d) (ties: lowest s, then lowest d), ignoring where the robots are; its two cells
 // are then unavailable to the tasks that follow. A task with no valid pair left is dropped for
 // this round (it waits for the next tick).
+//
+// Two other rules exist only as ablations for the gap to the paper's LNS-PBS numbers (issue #5;
+// the paper, §V, says only that each task is converted to its min-distance pair):
+//  - Shared: each task takes its min-distance pair among the valid cells without regard to the
+//    other tasks; where an earlier task (id order) already holds one of its cells, it waits.
+//  - Once: a task keeps the pair of its first conversion for as long as it is free (a stateful
+//    rule, so `kept` carries the pairs between calls); tasks without a kept pair convert as
+//    Exclusive, around the kept cells.
 #include <cstdint>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "alloc/allocation_problem.hpp"
@@ -36,8 +46,16 @@ struct OneToOneProblem {
 
 using Sequences = std::vector<std::vector<int>>;  // per robot, indices into OneToOneProblem::tasks
 
-// Fixes every free task of `problem` to one (s, d) pair, as above.
-OneToOneProblem convert_one_to_one(const AllocationProblem& problem);
+enum class ConversionRule { Exclusive, Shared, Once };
+
+// Task id -> its kept (s, d), for ConversionRule::Once.
+using KeptPairs = std::map<int, std::pair<Cell, Cell>>;
+
+// Fixes every free task of `problem` to one (s, d) pair, as above. `kept` is read and updated
+// by ConversionRule::Once only (pairs of tasks no longer free are dropped).
+OneToOneProblem convert_one_to_one(const AllocationProblem& problem,
+                                   ConversionRule rule = ConversionRule::Exclusive,
+                                   KeptPairs* kept = nullptr);
 
 // The Allocation that serves `sequences` (per robot, in order).
 Allocation to_allocation(const OneToOneProblem& problem, const Sequences& sequences);

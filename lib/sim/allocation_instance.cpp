@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "grid/layouts.hpp"
+#include "sim/robot_starts.hpp"
 #include "warehouse/task_stream.hpp"
 
 namespace m2m {
@@ -52,8 +53,6 @@ AllocationInstance make_allocation_instance(const std::string& map_spec, int rob
                                             double density, std::uint64_t seed, int beta) {
   AllocationInstance in;
   in.grid = std::make_unique<Grid>(load_map_spec(map_spec).grid);
-  if (robots > static_cast<int>(in.grid->homes.size()))
-    throw std::invalid_argument("make_allocation_instance: more robots than home cells");
   in.dist = std::make_unique<DistanceTable>(*in.grid);
   const TaskStreamParams params{tasks, tasks, 30};
   in.inventory = std::make_unique<Inventory>(*in.grid, params.skus);
@@ -68,15 +67,8 @@ AllocationInstance make_allocation_instance(const std::string& map_spec, int rob
     if (batch.empty()) break;
     in.tasks.insert(in.tasks.end(), batch.begin(), batch.end());
   }
-  std::vector<Cell> homes = in.grid->homes;
   std::vector<RobotView> views;
-  for (int i = 0; i < robots; ++i) {
-    const auto j =
-        static_cast<std::size_t>(uniform_int(rng, i, static_cast<std::int64_t>(homes.size()) - 1));
-    std::swap(homes[static_cast<std::size_t>(i)], homes[j]);
-    const Cell c = homes[static_cast<std::size_t>(i)];
-    views.push_back({c, kNoTask, c, 0});
-  }
+  for (const Cell c : draw_robot_starts(*in.grid, robots, rng)) views.push_back({c, kNoTask, c, 0});
   std::vector<const Task*> free_tasks;
   for (const Task& t : in.tasks) free_tasks.push_back(&t);
   in.problem = build_allocation_problem(*in.grid, *in.dist, *in.inventory, in.skus.get(), views,

@@ -1,8 +1,8 @@
 #pragma once
 // Stand-alone allocation instances built as the simulation builds them (inventory at a density,
-// tasks from the task stream, robots on distinct random home cells), for benchmarks and tests of
-// allocators (paper Table IV: A_initial scalability). The instance owns everything the problem
-// points to.
+// tasks from the task stream, robots on distinct random start cells: robot_starts.hpp), for
+// benchmarks and tests of allocators (paper Table IV: A_initial scalability). The instance owns
+// everything the problem points to.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -26,7 +26,7 @@ struct AllocationInstance {
   AllocationProblem problem;  // points into the members above
 };
 
-// `robots` robots without committed tasks on distinct random home cells; `tasks` free tasks
+// `robots` robots without committed tasks on draw_robot_starts cells; `tasks` free tasks
 // released by the task stream (max_active = tasks, 30 SKUs) into an inventory filled at `density`.
 AllocationInstance make_allocation_instance(const std::string& map_spec, int robots, int tasks,
                                             double density, std::uint64_t seed, int beta = 3);

@@ -10,6 +10,7 @@
 #include "sim/allocation_instance.hpp"
 #include "sim/deadlock_breaking.hpp"
 #include "sim/goals.hpp"
+#include "sim/robot_starts.hpp"
 #include "sim/tick_validation.hpp"
 
 namespace m2m {
@@ -46,22 +47,20 @@ Simulation::Simulation(const Warehouse& warehouse, Allocator& allocator, Planner
       alloc_rng_(derive_seed(params.seed, kAllocStream)),
       beta_(allocator.beta()) {
   const Grid& grid = warehouse.grid;
-  if (params.agents > static_cast<int>(grid.homes.size()))
-    throw SimulationError("more robots (" + std::to_string(params.agents) + ") than home cells (" +
-                          std::to_string(grid.homes.size()) + ")");
+  std::vector<Cell> starts;
+  try {
+    Rng rng(derive_seed(params.seed, kHomeStream));
+    starts = draw_robot_starts(grid, params.agents, rng);
+  } catch (const std::invalid_argument& e) {
+    throw SimulationError(e.what());
+  }
   if (allocator.needs_sku_index()) {
     skus_.emplace(grid, params.tasks.skus);
     skus_->rebuild(inventory_);
   }
-  // Robots start on distinct home cells drawn uniformly (partial Fisher-Yates).
-  std::vector<Cell> homes = grid.homes;
-  Rng rng(derive_seed(params.seed, kHomeStream));
-  for (int i = 0; i < params.agents; ++i) {
-    const auto j =
-        static_cast<std::size_t>(uniform_int(rng, i, static_cast<std::int64_t>(homes.size()) - 1));
-    std::swap(homes[static_cast<std::size_t>(i)], homes[j]);
+  for (const Cell c : starts) {
     RobotState r;
-    r.cell = r.home = homes[static_cast<std::size_t>(i)];
+    r.cell = r.home = c;
     robots_.push_back(r);
   }
   paths_.assign(robots_.size(), Path{});

@@ -12,7 +12,14 @@ mkdir -p "$parts"
 array=$(sbatch --parsable --array=1-"$n" --cpus-per-task=1 --job-name=m2m-sweep \
   --output="$parts/slurm-%A_%a.log" \
   --wrap="\"$m2m\" run \"$config\" --shard \${SLURM_ARRAY_TASK_ID}/$n -j 1 --resume --quiet -o \"$parts/part\${SLURM_ARRAY_TASK_ID}.json\"")
-sbatch --parsable ${wait_flag} --dependency=afterok:"$array" --job-name=m2m-merge \
-  --output="$parts/slurm-merge.log" \
+# A failed shard makes afterok unsatisfiable: cancel the merge rather than leave it pending forever
+# (and --wait with it). sbatch --wait exits 0 for a cancelled job, so check that the merge wrote.
+if [[ -n "$wait_flag" ]]; then rm -f "$out"; fi
+sbatch --parsable ${wait_flag} --kill-on-invalid-dep=yes --dependency=afterok:"$array" \
+  --job-name=m2m-merge --output="$parts/slurm-merge.log" \
   --wrap="\"$m2m\" merge \"$parts\"/part*.json -o \"$out\"" >/dev/null
+if [[ -n "$wait_flag" && ! -f "$out" ]]; then
+  echo "a shard failed and its merge was cancelled; see $parts/slurm-*.log" >&2
+  exit 1
+fi
 echo "submitted array $array ($n shards) and its merge into $out"
