@@ -37,9 +37,9 @@ std::vector<Task> TaskStream::release(std::int64_t tick, Inventory& inventory, O
     for (const Cell c : inventory.empty_stations())
       if (!inventory.reserved(c)) stations.push_back(c);
     std::sort(stations.begin(), stations.end());  // the lists are unordered; draws must not be
-    const bool inbound_ok =
-        !stations.empty() &&
-        static_cast<int>(inventory.empty_storage().size()) > open.inbound_waiting;
+    const int unstorable =
+        open.inbound_waiting + 1 - static_cast<int>(inventory.empty_storage().size());
+    const bool inbound_ok = !stations.empty() && unstorable < params_.max_active;
     std::vector<int> outbound_skus;
     for (int k = 0; k < skus; ++k)
       if (inventory.stored(k) > open.outbound_waiting[static_cast<std::size_t>(k)])

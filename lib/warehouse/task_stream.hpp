@@ -6,9 +6,16 @@
 //   p_in = clip(0.5 + k * (pct0 - pct), 0.15, 0.85),  k = 1.0 if pct0 <= 50 else 0.05,
 // and each new task is inbound with probability p_in. The SKU is uniform over the SKUs that can
 // serve the type: any SKU for inbound (which also needs an empty, unreserved station to put the
-// item on, and more empty storage cells than inbound tasks waiting to be stored), an SKU with more
-// stored items than outbound tasks waiting for one for outbound. If the drawn type cannot be served
-// the other type is tried; if neither can, release stops for this tick.
+// item on), an SKU with more stored items than outbound tasks waiting for one for outbound. If the
+// drawn type cannot be served the other type is tried; if neither can, release stops for this tick.
+//
+// An inbound task may be released while every empty storage cell is already spoken for: it waits
+// until an outbound pick frees one. Only one guard is added, against a wedge that DESIGN.md's rule
+// allows in principle: the inbound tasks beyond the empty storage cells never fill the whole task
+// pool, so at least one open task can always be served. (An earlier version released an inbound
+// task only while empty cells outnumbered the inbound tasks waiting; at 90% density that cap made
+// the pool fill with inbound tasks and held the storage fill near 72-81% instead of 90%: found by
+// tests/test_properties.cpp, issue #7.)
 #include <cstdint>
 #include <vector>
 
