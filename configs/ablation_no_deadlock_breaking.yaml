@@ -1,6 +1,6 @@
 # Ablation: the simulation with DESIGN.md §2's PBS-failure rule alone (retry with idle robots
 # sent home, else keep the previous joint plan), without the deadlock breaking this project adds.
-# Compare with results/paper/table*_seed1.json (same seeds, same everything else).
+# Compare with seed 1 of results/paper/table3.json (same seeds, same everything else).
 name: ablation-no-deadlock-breaking
 output: results/ablation/no_deadlock_breaking.json
 seeds: [1]
