@@ -38,10 +38,20 @@ endif()
 if(M2M_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # GCC warns "may be used uninitialized" inside libstdc++'s <regex> (pulled in by Catch2) once the
+  # sanitizers change inlining: a false positive that -Werror (CI) would turn into a failed build.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 if(M2M_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # GCC warns "may be used uninitialized" inside libstdc++'s <regex> (pulled in by Catch2) once the
+  # sanitizers change inlining: a false positive that -Werror (CI) would turn into a failed build.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # Git revision, echoed into every results file. Defined on the two files that print it only, so a
