@@ -58,18 +58,24 @@ struct Outcome {
   std::vector<double> fill;  // storage fill in percent after every tick
 };
 
-// Runs `c` with `allocator_name`, checking the invariants after every tick; the first violation
-// fails the test with its tick. `planner_params` null: the planner's defaults.
-Outcome run_observed(const std::string& allocator_name, const Case& c,
-                     const YAML::Node& planner_params = YAML::Node()) {
-  auto allocator = make_allocator(allocator_name);
-  auto planner = registries().planners.make("pbs", planner_params, "test", "planner");
+// The simulation parameters of a case: the paper's defaults but for the case's own.
+SimParams sim_params(const Case& c, const std::string& allocator_name) {
   SimParams p;
   p.ticks = c.ticks;
   p.agents = c.agents;
   p.density = c.density;
   p.seed = c.seed;
   p.allocator_name = allocator_name;
+  return p;
+}
+
+// Runs `c` with `allocator_name`, checking the invariants after every tick; the first violation
+// fails the test with its tick. `planner_params` null: the planner's defaults.
+Outcome run_observed(const std::string& allocator_name, const Case& c,
+                     const YAML::Node& planner_params = YAML::Node()) {
+  auto allocator = make_allocator(allocator_name);
+  auto planner = registries().planners.make("pbs", planner_params, "test", "planner");
+  const SimParams p = sim_params(c, allocator_name);
   Simulation sim(warehouse(c.map), *allocator, *planner, p);
   test::SimObserver observer(sim, allocator->beta(), p.tasks.max_active);
   while (sim.tick() < c.ticks) {
@@ -167,12 +173,7 @@ TEST_CASE("At 90% density the storage fill holds its target", "[sim][properties]
   const Case c{"open_top", 0.9, 8, 1, 2000};
   auto allocator = make_allocator("nearest");
   auto planner = registries().planners.make("pbs", YAML::Node(), "test", "planner");
-  SimParams p;
-  p.ticks = c.ticks;
-  p.agents = c.agents;
-  p.density = c.density;
-  p.seed = c.seed;
-  Simulation sim(warehouse(c.map), *allocator, *planner, p);
+  Simulation sim(warehouse(c.map), *allocator, *planner, sim_params(c, "nearest"));
   std::vector<double> fill;
   while (sim.tick() < c.ticks) {
     sim.step();

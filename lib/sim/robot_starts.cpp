@@ -1,7 +1,9 @@
 #include "sim/robot_starts.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace m2m {
 
@@ -32,15 +34,17 @@ int robot_capacity(const Grid& grid) {
 
 std::vector<Cell> draw_robot_starts(const Grid& grid, int count, Rng& rng) {
   const int homes = static_cast<int>(grid.homes.size());
-  if (count > robot_capacity(grid))
-    throw std::invalid_argument(std::to_string(count) + " robots do not fit the " +
-                                std::to_string(homes) + " home cells and " +
-                                std::to_string(robot_capacity(grid) - homes) +
-                                " free travel cells of map '" + grid.name + "'");
   std::vector<Cell> out;
   out.reserve(static_cast<std::size_t>(count));
   draw(grid.homes, std::min(count, homes), rng, out);
-  if (count > homes) draw(free_cells(grid), count - homes, rng, out);
+  if (count <= homes) return out;
+  std::vector<Cell> free = free_cells(grid);
+  if (count - homes > static_cast<int>(free.size()))
+    throw std::invalid_argument(std::to_string(count) + " robots do not fit the " +
+                                std::to_string(homes) + " home cells and " +
+                                std::to_string(free.size()) + " free travel cells of map '" +
+                                grid.name + "'");
+  draw(std::move(free), count - homes, rng, out);
   return out;
 }
 
