@@ -1,7 +1,12 @@
 #include "tables.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <iterator>
+#include <map>
 #include <sstream>
+#include <tuple>
+#include <vector>
 
 namespace m2m {
 
@@ -30,11 +35,103 @@ std::string paper_value(const nlohmann::json& results, const nlohmann::json& t) 
   return p->is_number() ? fixed(p->get<double>(), 2) : "";
 }
 
+std::string percent(double density) { return density_key(100 * density) + "%"; }
+
+// One column group of the paper layout: the tables rows of one (map, density, agents).
+struct Group {
+  std::string map;
+  double density;
+  int agents;
+  std::map<std::string, const nlohmann::json*> by_method;
+};
+
+std::tuple<std::string, double, int> group_key(const nlohmann::json& t) {
+  return {t["map"].get<std::string>(), t["density"].get<double>(), t["agents"].get<int>()};
+}
+
+// A group's header names only the dimensions that differ between groups (all of them if none).
+std::string group_label(const Group& g, const std::vector<Group>& groups) {
+  auto varies = [&](auto field) {
+    return std::any_of(groups.begin(), groups.end(),
+                       [&](const Group& o) { return field(o) != field(g); });
+  };
+  const bool map = varies([](const Group& o) { return o.map; });
+  const bool density = varies([](const Group& o) { return o.density; });
+  const bool agents = varies([](const Group& o) { return o.agents; });
+  const bool none = !map && !density && !agents;
+  std::string label;
+  auto add = [&](const std::string& part) { label += (label.empty() ? "" : " ") + part; };
+  if (map || none) add(g.map);
+  if (density || none) add(percent(g.density));
+  if (agents) add("M=" + std::to_string(g.agents));
+  return label;
+}
+
 }  // namespace
+
+std::string format_paper_layout(const nlohmann::json& results) {
+  std::vector<Group> groups;
+  std::vector<std::string> methods;
+  for (const auto& t : results["tables"]) {
+    const auto key = group_key(t);
+    auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& o) {
+      return std::tie(o.map, o.density, o.agents) == key;
+    });
+    if (g == groups.end()) {
+      groups.push_back({std::get<0>(key), std::get<1>(key), std::get<2>(key), {}});
+      g = std::prev(groups.end());
+    }
+    const std::string method = t["method"].get<std::string>();
+    g->by_method[method] = &t;
+    if (std::find(methods.begin(), methods.end(), method) == methods.end())
+      methods.push_back(method);
+  }
+  std::vector<bool> with_paper;
+  for (const Group& g : groups)
+    with_paper.push_back(std::any_of(g.by_method.begin(), g.by_method.end(), [&](const auto& m) {
+      return !paper_value(results, *m.second).empty();
+    }));
+
+  std::ostringstream out;
+  out << "| method |";
+  std::string rule = "|---|";
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const std::string label = group_label(groups[i], groups);
+    out << " " << label << " mean | median | std |" << (with_paper[i] ? " paper mean |" : "");
+    rule += with_paper[i] ? "---|---|---|---|" : "---|---|---|";
+  }
+  out << " alloc ms mean |\n" << rule << "---|\n";
+  for (const std::string& method : methods) {
+    out << "| " << method << " |";
+    double alloc_sum = 0;
+    int runs = 0;
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      const auto found = groups[i].by_method.find(method);
+      if (found == groups[i].by_method.end()) {
+        out << " - | - | - |" << (with_paper[i] ? " - |" : "");
+        continue;
+      }
+      const nlohmann::json& t = *found->second;
+      const auto& th = t["throughput_per_min"];
+      out << " " << fixed(th["mean"].get<double>(), 2) << " | "
+          << fixed(th["median"].get<double>(), 2) << " | " << fixed(th["std"].get<double>(), 2)
+          << " |";
+      if (with_paper[i]) {
+        const std::string paper = paper_value(results, t);
+        out << " " << (paper.empty() ? "-" : paper) << " |";
+      }
+      alloc_sum += t["runs"].get<int>() * t["alloc_time_s"]["mean"].get<double>();
+      runs += t["runs"].get<int>();
+    }
+    out << " " << (runs ? fixed(1e3 * alloc_sum / runs, 3) : "-") << " |\n";
+  }
+  return out.str();
+}
 
 std::string format_tables(const nlohmann::json& results, const std::string& format) {
   std::ostringstream out;
   const bool csv = format == "csv";
+  if (!csv) out << format_paper_layout(results) << "\n";
   const nlohmann::json& tables = results["tables"];
   bool any_paper = false;
   for (const auto& t : tables) any_paper |= !paper_value(results, t).empty();
