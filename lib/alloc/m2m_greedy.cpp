@@ -24,6 +24,14 @@ bool lex_less(const Candidate& a, const Candidate& b) {
   return a.cost < b.cost || (a.cost == b.cost && a.q < b.q);
 }
 
+// Slot order buffers are recycled between the allocation calls of a thread: a fresh buffer per
+// slot and call was page-faulted in anew each time (A_initial on 61x100 at M = N = 100: 17.9 ms a
+// call, 28% of it in page faults, perf).
+std::vector<std::vector<Candidate>>& order_buffers() {
+  thread_local std::vector<std::vector<Candidate>> buffers;
+  return buffers;
+}
+
 }  // namespace
 
 struct GreedyContext::Impl {
@@ -61,6 +69,12 @@ struct GreedyContext::Impl {
   std::vector<int> allocatable;               // tasks with both sets non-empty
   // Lazily filled caches: a context serves one allocation call on one thread.
   mutable std::vector<SlotOrder> orders;  // per slot
+
+  ~Impl() {
+    auto& buffers = order_buffers();
+    for (SlotOrder& o : orders)
+      if (o.order.capacity() > 0) buffers.push_back(std::move(o.order));
+  }
 };
 
 const Candidate* GreedyContext::Impl::destination(int slot, std::size_t k,
@@ -70,6 +84,12 @@ const Candidate* GreedyContext::Impl::destination(int slot, std::size_t k,
     const Slot& info = slots[static_cast<std::size_t>(slot)];
     const DestClass& dc = classes[static_cast<std::size_t>(info.dclass)];
     const std::vector<Cell>& cells = *dc.cells;
+    auto& buffers = order_buffers();
+    if (!buffers.empty()) {
+      o.order = std::move(buffers.back());
+      buffers.pop_back();
+      o.order.clear();
+    }
     o.order.reserve(cells.size());
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const Cell q = cells[i];
