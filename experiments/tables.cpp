@@ -43,6 +43,7 @@ struct Group {
   double density;
   int agents;
   std::map<std::string, const nlohmann::json*> by_method;
+  bool with_paper = false;  // the config names the paper's number for one of its rows
 };
 
 std::tuple<std::string, double, int> group_key(const nlohmann::json& t) {
@@ -78,37 +79,33 @@ std::string format_paper_layout(const nlohmann::json& results) {
       return std::tie(o.map, o.density, o.agents) == key;
     });
     if (g == groups.end()) {
-      groups.push_back({std::get<0>(key), std::get<1>(key), std::get<2>(key), {}});
+      groups.push_back({std::get<0>(key), std::get<1>(key), std::get<2>(key), {}, false});
       g = std::prev(groups.end());
     }
     const std::string method = t["method"].get<std::string>();
     g->by_method[method] = &t;
+    g->with_paper |= !paper_value(results, t).empty();
     if (std::find(methods.begin(), methods.end(), method) == methods.end())
       methods.push_back(method);
   }
-  std::vector<bool> with_paper;
-  for (const Group& g : groups)
-    with_paper.push_back(std::any_of(g.by_method.begin(), g.by_method.end(), [&](const auto& m) {
-      return !paper_value(results, *m.second).empty();
-    }));
 
   std::ostringstream out;
   out << "| method |";
   std::string rule = "|---|";
-  for (std::size_t i = 0; i < groups.size(); ++i) {
-    const std::string label = group_label(groups[i], groups);
-    out << " " << label << " mean | median | std |" << (with_paper[i] ? " paper mean |" : "");
-    rule += with_paper[i] ? "---|---|---|---|" : "---|---|---|";
+  for (const Group& g : groups) {
+    out << " " << group_label(g, groups) << " mean | median | std |"
+        << (g.with_paper ? " paper mean |" : "");
+    rule += g.with_paper ? "---|---|---|---|" : "---|---|---|";
   }
   out << " alloc ms mean |\n" << rule << "---|\n";
   for (const std::string& method : methods) {
     out << "| " << method << " |";
     double alloc_sum = 0;
     int runs = 0;
-    for (std::size_t i = 0; i < groups.size(); ++i) {
-      const auto found = groups[i].by_method.find(method);
-      if (found == groups[i].by_method.end()) {
-        out << " - | - | - |" << (with_paper[i] ? " - |" : "");
+    for (const Group& g : groups) {
+      const auto found = g.by_method.find(method);
+      if (found == g.by_method.end()) {
+        out << " - | - | - |" << (g.with_paper ? " - |" : "");
         continue;
       }
       const nlohmann::json& t = *found->second;
@@ -116,7 +113,7 @@ std::string format_paper_layout(const nlohmann::json& results) {
       out << " " << fixed(th["mean"].get<double>(), 2) << " | "
           << fixed(th["median"].get<double>(), 2) << " | " << fixed(th["std"].get<double>(), 2)
           << " |";
-      if (with_paper[i]) {
+      if (g.with_paper) {
         const std::string paper = paper_value(results, t);
         out << " " << (paper.empty() ? "-" : paper) << " |";
       }
