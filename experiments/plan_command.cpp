@@ -46,6 +46,7 @@ int run_plan_command(const std::string& map, const std::string& scen, int k,
             << " success=" << (solved ? 1 : 0) << " runtime_ms=" << ms;
   if (solved)
     std::cout << " soc=" << sum_of_costs(result.paths) << " makespan=" << makespan(result.paths);
+  if (solved && result.lower_bound >= 0) std::cout << " lower_bound=" << result.lower_bound;
   std::cout << " nodes=" << result.nodes << " low_level_calls=" << result.low_level_calls << '\n';
   if (!invalid.empty())
     std::cerr << "error: invalid plan from '" << planner << "': " << invalid << '\n';

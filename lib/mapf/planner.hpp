@@ -36,6 +36,9 @@ struct PlanResult {
   std::int64_t nodes = 0;  // high-level nodes expanded
   std::int64_t low_level_calls = 0;
   double seconds = 0.0;
+  // A certified lower bound on the optimal sum of costs, for planners that compute one (ecbs:
+  // sum of costs <= w * lower_bound); -1 when unknown.
+  long long lower_bound = -1;
 };
 
 class Planner {

@@ -27,7 +27,7 @@ struct RunMetrics {
   RunningStats alloc_time_s, plan_time_s, lns_iterations, service_time_ticks;
   std::int64_t planner_calls = 0;
   std::int64_t planner_failures = 0;    // planner calls that failed, retries included
-  std::int64_t fallback_plans = 0;      // joint plans from mapf/prioritized_fallback.hpp
+  std::int64_t fallback_plans = 0;      // joint plans from mapf/prioritized_planning.hpp
   std::int64_t deadlock_exchanges = 0;  // sim/deadlock_breaking.hpp
   std::int64_t collisions = 0;          // always 0: a collision stops the run (hard error)
   int window_ticks = 600;

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "alloc/allocation_problem.hpp"
-#include "mapf/prioritized_fallback.hpp"
+#include "mapf/prioritized_planning.hpp"
 #include "sim/allocation_instance.hpp"
 #include "sim/deadlock_breaking.hpp"
 #include "sim/goals.hpp"
@@ -218,7 +218,7 @@ void Simulation::plan() {
       return warehouse_.dist(problem.starts[ua], goals[ua]) <
              warehouse_.dist(problem.starts[ub], goals[ub]);
     });
-    FallbackPlan fallback = plan_prioritized_fallback(problem, order, planner_.budget());
+    PrioritizedPlan fallback = plan_prioritized_fallback(problem, order, planner_.budget());
     if (fallback.result.success) {
       ++metrics_.fallback_plans;
       result = std::move(fallback.result);

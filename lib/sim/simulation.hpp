@@ -36,7 +36,7 @@ struct SimParams {
   int window_ticks = 600;
   std::uint64_t seed = 1;
   // After the DESIGN.md retry, exchange tasks/destinations and fall back to a prioritized plan
-  // when PBS fails (sim/deadlock_breaking.hpp, mapf/prioritized_fallback.hpp). false: DESIGN.md
+  // when PBS fails (sim/deadlock_breaking.hpp, mapf/prioritized_planning.hpp). false: DESIGN.md
   // §2 alone (keep the previous plan), as an ablation.
   bool deadlock_breaking = true;
   std::string allocator_name = "allocator";  // named in the error when an allocation is invalid

@@ -1,0 +1,320 @@
+#include "mapf/ecbs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <set>
+#include <tuple>
+#include <utility>
+
+#include "mapf/focal_space_time_search.hpp"
+#include "mapf/plan_validation.hpp"
+#include "mapf/reservation_table.hpp"
+
+namespace m2m {
+
+namespace {
+
+struct Constraint {
+  enum class Kind { kVertex, kEdge, kFromTime, kFinishAfter };
+  Kind kind = Kind::kVertex;
+  int agent = -1;
+  Cell from = -1, to = -1;  // kEdge: from -> to; the others: `to` is the cell
+  int t = 0;
+};
+
+struct Conflict {
+  enum class Kind { kVertex, kEdge, kTarget };
+  Kind kind = Kind::kVertex;
+  int a = -1, b = -1;   // kTarget: a rests at its goal, b enters it
+  Cell u = -1, v = -1;  // kVertex/kTarget: the cell is u; kEdge: a moves u -> v, b moves v -> u
+  int t = 0;            // kEdge: the move is t -> t+1
+};
+
+// A constraint-tree node stores only what it changed: one robot's new path under one new
+// constraint (the root stores every path, in EcbsSearch::root_paths_).
+struct CtNode {
+  int parent = -1;
+  Constraint constraint;  // agent < 0 at the root
+  Path path;
+  int agent_lb = 0;
+  long long cost = 0, lb = 0;
+  int conflicts = 0;  // conflicting robot pairs
+};
+
+Cell at_time(const Path& p, int t) {
+  return p[static_cast<std::size_t>(std::min<int>(t, static_cast<int>(p.size()) - 1))];
+}
+
+class EcbsSearch {
+ public:
+  EcbsSearch(const PlanningProblem& problem, const Budget& budget, const EcbsOptions& options)
+      : problem_(problem),
+        budget_(budget),
+        w_(options.w),
+        n_(static_cast<int>(problem.starts.size())),
+        low_(*problem.grid, *problem.dist),
+        soft_(problem.grid->size()),
+        tracker_(budget),
+        stamp_(2, std::vector<std::int64_t>(static_cast<std::size_t>(problem.grid->size()), -1)),
+        occupant_(2, std::vector<int>(static_cast<std::size_t>(problem.grid->size()), -1)) {}
+
+  PlanResult run() {
+    if (!plan_root()) return finish();
+    while (!open_.empty() && !tracker_.exhausted()) {
+      const int id = std::get<2>(*focal_.begin());
+      erase_open(id);
+      tracker_.spend();
+      ++result_.nodes;
+      materialize(id);
+      const auto [pairs, conflict] = analyse();
+      if (pairs == 0) {
+        result_.success = true;
+        result_.lower_bound = std::min(min_lb_, nodes_[static_cast<std::size_t>(id)].lb);
+        for (int i = 0; i < n_; ++i) result_.paths.push_back(*paths_[static_cast<std::size_t>(i)]);
+        break;
+      }
+      expand(id, conflict);
+      update_focal();
+    }
+    return finish();
+  }
+
+ private:
+  PlanResult finish() {
+    result_.seconds = tracker_.seconds();
+    result_.low_level_calls = low_level_calls_;
+    return result_;
+  }
+
+  bool plan_root() {
+    root_paths_.resize(static_cast<std::size_t>(n_));
+    root_lbs_.resize(static_cast<std::size_t>(n_));
+    CtNode root;
+    soft_.clear();
+    const AgentConstraints none;
+    for (int i = 0; i < n_; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      ++low_level_calls_;
+      FocalPath p = low_.find_path(problem_.starts[u], problem_.goals[u], none, soft_, w_,
+                                   &tracker_clock_, budget_.time_limit_s);
+      if (p.path.empty()) return false;
+      root_paths_[u] = std::move(p.path);
+      root_lbs_[u] = p.lower_bound;
+      root.cost += path_cost(root_paths_[u]);
+      root.lb += p.lower_bound;
+      soft_.add(i, &root_paths_[u]);
+    }
+    nodes_.push_back(std::move(root));
+    materialize(0);
+    nodes_[0].conflicts = analyse().first;
+    min_lb_ = nodes_[0].lb;
+    insert_open(0);
+    return true;
+  }
+
+  // paths_ / lbs_ := the node's paths and robot lower bounds (walking up to the root).
+  void materialize(int id) {
+    paths_.assign(static_cast<std::size_t>(n_), nullptr);
+    lbs_.assign(static_cast<std::size_t>(n_), 0);
+    for (int x = id; x > 0; x = nodes_[static_cast<std::size_t>(x)].parent) {
+      const CtNode& node = nodes_[static_cast<std::size_t>(x)];
+      const auto a = static_cast<std::size_t>(node.constraint.agent);
+      if (paths_[a]) continue;
+      paths_[a] = &node.path;
+      lbs_[a] = node.agent_lb;
+    }
+    for (std::size_t i = 0; i < paths_.size(); ++i)
+      if (!paths_[i]) {
+        paths_[i] = &root_paths_[i];
+        lbs_[i] = root_lbs_[i];
+      }
+  }
+
+  // The number of conflicting robot pairs of paths_ and the earliest conflict, by one sweep over
+  // time (after the longest path everything rests, so nothing new can conflict).
+  std::pair<int, Conflict> analyse() {
+    int longest = 0;
+    for (const Path* p : paths_) longest = std::max(longest, static_cast<int>(p->size()) - 1);
+    std::vector<std::uint64_t> pairs;
+    Conflict first;
+    bool found = false;
+    const auto record = [&](int x, int y) {
+      pairs.push_back(static_cast<std::uint64_t>(std::min(x, y)) << 32 |
+                      static_cast<std::uint32_t>(std::max(x, y)));
+    };
+    for (int t = 0; t <= longest; ++t) {
+      auto& stamp = stamp_[static_cast<std::size_t>(t & 1)];
+      auto& occupant = occupant_[static_cast<std::size_t>(t & 1)];
+      const auto& prev_stamp = stamp_[static_cast<std::size_t>((t + 1) & 1)];
+      const auto& prev_occupant = occupant_[static_cast<std::size_t>((t + 1) & 1)];
+      const std::int64_t now = stamp_base_ + t;
+      for (int i = 0; i < n_; ++i) {
+        const Path& p = *paths_[static_cast<std::size_t>(i)];
+        const Cell c = at_time(p, t);
+        const auto ci = static_cast<std::size_t>(c);
+        if (stamp[ci] == now) {
+          const int j = occupant[ci];
+          record(j, i);
+          if (!found) {
+            found = true;
+            const int rest_j = static_cast<int>(paths_[static_cast<std::size_t>(j)]->size()) - 1;
+            const int rest_i = static_cast<int>(p.size()) - 1;
+            if (t >= rest_j)
+              first = {Conflict::Kind::kTarget, j, i, c, -1, t};
+            else if (t >= rest_i)
+              first = {Conflict::Kind::kTarget, i, j, c, -1, t};
+            else
+              first = {Conflict::Kind::kVertex, j, i, c, -1, t};
+          }
+          continue;
+        }
+        stamp[ci] = now;
+        occupant[ci] = i;
+        if (t == 0) continue;
+        const Cell from = at_time(p, t - 1);
+        if (from == c || prev_stamp[ci] != now - 1) continue;
+        const int k = prev_occupant[ci];  // at c before; a swap if it is at `from` now
+        if (at_time(*paths_[static_cast<std::size_t>(k)], t) != from) continue;
+        record(k, i);
+        if (!found) {
+          found = true;
+          first = {Conflict::Kind::kEdge, i, k, from, c, t - 1};
+        }
+      }
+    }
+    stamp_base_ += longest + 2;
+    std::sort(pairs.begin(), pairs.end());
+    const auto count = std::unique(pairs.begin(), pairs.end()) - pairs.begin();
+    return {static_cast<int>(count), first};
+  }
+
+  // The two constraints that split `c`.
+  static std::pair<Constraint, Constraint> split(const Conflict& c) {
+    using K = Constraint::Kind;
+    switch (c.kind) {
+      case Conflict::Kind::kVertex:
+        return {{K::kVertex, c.a, -1, c.u, c.t}, {K::kVertex, c.b, -1, c.u, c.t}};
+      case Conflict::Kind::kEdge:
+        return {{K::kEdge, c.a, c.u, c.v, c.t}, {K::kEdge, c.b, c.v, c.u, c.t}};
+      case Conflict::Kind::kTarget:
+        break;
+    }
+    return {{K::kFinishAfter, c.a, -1, c.u, c.t}, {K::kFromTime, c.b, -1, c.u, c.t}};
+  }
+
+  void expand(int id, const Conflict& conflict) {
+    const auto [first, second] = split(conflict);
+    // paths_ / lbs_ hold node `id`; copied, since analysing a child overwrites them.
+    const std::vector<const Path*> paths = paths_;
+    const std::vector<int> lbs = lbs_;
+    for (const Constraint& constraint : {first, second}) {
+      const int a = constraint.agent;
+      const auto ua = static_cast<std::size_t>(a);
+      AgentConstraints mine;
+      mine.finish_after = -1;
+      add_constraint(mine, constraint);
+      for (int x = id; x > 0; x = nodes_[static_cast<std::size_t>(x)].parent)
+        if (nodes_[static_cast<std::size_t>(x)].constraint.agent == a)
+          add_constraint(mine, nodes_[static_cast<std::size_t>(x)].constraint);
+      soft_.clear();
+      for (int j = 0; j < n_; ++j)
+        if (j != a) soft_.add(j, paths[static_cast<std::size_t>(j)]);
+      ++low_level_calls_;
+      FocalPath p = low_.find_path(problem_.starts[ua], problem_.goals[ua], mine, soft_, w_,
+                                   &tracker_clock_, budget_.time_limit_s);
+      if (p.path.empty()) continue;
+      const CtNode& parent = nodes_[static_cast<std::size_t>(id)];
+      CtNode child;
+      child.parent = id;
+      child.constraint = constraint;
+      child.agent_lb = std::max(p.lower_bound, lbs[ua]);  // more constraints: no lower optimum
+      child.cost = parent.cost - path_cost(*paths[ua]) + path_cost(p.path);
+      child.lb = parent.lb - lbs[ua] + child.agent_lb;
+      child.path = std::move(p.path);
+      paths_ = paths;
+      paths_[ua] = &child.path;
+      child.conflicts = analyse().first;
+      nodes_.push_back(std::move(child));
+      insert_open(static_cast<int>(nodes_.size()) - 1);
+    }
+  }
+
+  static void add_constraint(AgentConstraints& out, const Constraint& c) {
+    switch (c.kind) {
+      case Constraint::Kind::kVertex:
+        out.vertex.emplace_back(c.to, c.t);
+        break;
+      case Constraint::Kind::kEdge:
+        out.edge.emplace_back(c.from, c.to, c.t);
+        break;
+      case Constraint::Kind::kFromTime:
+        out.from_time.emplace_back(c.to, c.t);
+        break;
+      case Constraint::Kind::kFinishAfter:
+        out.finish_after = std::max(out.finish_after, c.t);
+        break;
+    }
+  }
+
+  long long bound() const {
+    return static_cast<long long>(std::floor(w_ * static_cast<double>(min_lb_) + 1e-9));
+  }
+
+  void insert_open(int id) {
+    const CtNode& x = nodes_[static_cast<std::size_t>(id)];
+    open_.emplace(x.lb, id);
+    if (x.cost <= bound()) focal_.emplace(x.conflicts, x.cost, id);
+  }
+  void erase_open(int id) {
+    const CtNode& x = nodes_[static_cast<std::size_t>(id)];
+    open_.erase({x.lb, id});
+    focal_.erase({x.conflicts, x.cost, id});
+  }
+
+  // After min LB rises, FOCAL gains the open nodes whose cost is within the new bound.
+  void update_focal() {
+    if (open_.empty()) return;
+    const long long old_bound = bound();
+    min_lb_ = std::max(min_lb_, open_.begin()->first);
+    const long long new_bound = bound();
+    if (new_bound == old_bound) return;
+    for (const auto& [lb, id] : open_) {
+      if (lb > new_bound) break;  // cost >= lb
+      const CtNode& x = nodes_[static_cast<std::size_t>(id)];
+      if (x.cost > old_bound && x.cost <= new_bound) focal_.emplace(x.conflicts, x.cost, id);
+    }
+  }
+
+  const PlanningProblem& problem_;
+  Budget budget_;
+  double w_;
+  int n_;
+  FocalSpaceTimeSearch low_;
+  ReservationTable soft_;
+  BudgetTracker tracker_;
+  Stopwatch tracker_clock_;
+  std::deque<CtNode> nodes_;  // a deque: paths_ points into nodes, which must not move
+  std::vector<Path> root_paths_;
+  std::vector<int> root_lbs_;
+  std::vector<const Path*> paths_;
+  std::vector<int> lbs_;
+  std::set<std::pair<long long, int>> open_;         // (lb, node)
+  std::set<std::tuple<int, long long, int>> focal_;  // (conflicts, cost, node)
+  long long min_lb_ = 0;
+  std::vector<std::vector<std::int64_t>> stamp_;  // [t % 2][cell]: time stamp of the entry
+  std::vector<std::vector<int>> occupant_;        // [t % 2][cell]: robot there
+  std::int64_t stamp_base_ = 0;
+  std::int64_t low_level_calls_ = 0;
+  PlanResult result_;
+};
+
+}  // namespace
+
+PlanResult solve_ecbs(const PlanningProblem& problem, const Budget& budget,
+                      const EcbsOptions& options) {
+  EcbsSearch search(problem, budget, options);
+  return search.run();
+}
+
+}  // namespace m2m

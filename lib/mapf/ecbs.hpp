@@ -1,0 +1,39 @@
+#pragma once
+// Enhanced Conflict-Based Search (Barer, Sharon, Stern & Felner, SoCS 2014), a bounded-suboptimal
+// MAPF solver: the plan it returns costs (sum of costs) at most w times the optimum, and it
+// reports the lower bound that certifies this (PlanResult::lower_bound: cost <= w * lower_bound).
+//
+// High level: a best-first search over constraint-tree nodes, as in CBS (Sharon et al. 2015). A
+// node holds one path per robot and the constraints that produced them; its LB is the sum of the
+// robots' low-level lower bounds, its cost the sum of their path costs. OPEN is ordered by LB;
+// FOCAL holds the open nodes with cost <= w * min LB and is ordered by the number of conflicting
+// robot pairs, then cost. The node popped from FOCAL is checked: without conflicts it is the
+// solution; otherwise its earliest conflict splits it into two children, each adding one
+// constraint to one robot, which is replanned by the low level (mapf/focal_space_time_search.hpp,
+// a focal search with the same w against the other robots' paths). A child whose robot has no
+// path is dropped.
+//
+// Conflicts and their constraints (goal holding exact: a robot rests at its goal from the end of
+// its path on):
+//  - vertex, robots a and b at cell c at t: a not at c at t | b not at c at t;
+//  - edge, a moves u -> v while b moves v -> u at t -> t+1: a not u -> v at t | b not v -> u at t;
+//  - target, a rests at its goal g from t_a and b is at g at t >= t_a: a finishes after t (a
+//    length constraint) | b not at g at any time >= t. Every solution of the node lies in one
+//    child (if a finishes by t it holds g from t on), so the split loses none: with w = 1 the
+//    search is CBS and its plan is optimal.
+// It stops at the first conflict-free node from FOCAL, or fails when OPEN empties or the budget
+// ends (iterations = high-level nodes expanded; wall time, also checked inside the low level).
+// Plans are full: valid_for is unbounded.
+#include "mapf/planner.hpp"
+#include "util/budget.hpp"
+
+namespace m2m {
+
+struct EcbsOptions {
+  double w = 1.2;  // suboptimality bound, >= 1 (the public EECBS driver's default)
+};
+
+PlanResult solve_ecbs(const PlanningProblem& problem, const Budget& budget,
+                      const EcbsOptions& options = {});
+
+}  // namespace m2m

@@ -1,0 +1,35 @@
+#pragma once
+// The `ecbs` planner plugin (issue 11): solve_ecbs (mapf/ecbs.hpp) behind the Planner interface,
+// with its parameters parsed from YAML and echoed into the results. Full plans (goal holding,
+// valid_for unbounded), usable in `m2m plan` and in lifelong runs.
+#include "mapf/ecbs.hpp"
+#include "mapf/planner.hpp"
+#include "util/param_reader.hpp"
+
+namespace m2m {
+
+struct EcbsParams {
+  // Per call: 1 s of wall time, as the paper gives every method; the node cap only keeps a
+  // hopeless search from filling memory before the clock ends it.
+  Budget budget{1000000, 1.0};
+  double w = 1.2;  // suboptimality bound in [1, 10]
+};
+
+// Reads {budget: {iterations, time_limit_s}, w}.
+EcbsParams read_ecbs_params(ParamReader& reader);
+
+class EcbsPlanner : public Planner {
+ public:
+  explicit EcbsPlanner(EcbsParams params, nlohmann::json echo = {});
+  PlanResult plan(const PlanningProblem& problem, const Budget& budget) override;
+  Budget budget() const override { return params_.budget; }
+  nlohmann::json params() const override { return echo_; }
+
+ private:
+  EcbsParams params_;
+  nlohmann::json echo_;
+};
+
+void register_ecbs_planner(PlannerRegistry& registry);
+
+}  // namespace m2m

@@ -1,0 +1,199 @@
+#include "mapf/focal_space_time_search.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <unordered_set>
+
+namespace m2m {
+
+namespace {
+
+constexpr int kNever = std::numeric_limits<int>::max();
+
+// Smaller pops first: fewer conflicts, then smaller f, then larger t (deeper), then older.
+bool focal_after(int ca, int fa, int ta, int na, int cb, int fb, int tb, int nb) {
+  return std::tie(ca, fa, tb, na) > std::tie(cb, fb, ta, nb);
+}
+
+}  // namespace
+
+FocalSpaceTimeSearch::FocalSpaceTimeSearch(const Grid& grid, const DistanceTable& dist)
+    : grid_(grid), dist_(dist), banned_from_(static_cast<std::size_t>(grid.size()), kNever) {}
+
+void FocalSpaceTimeSearch::push_focal(int id) {
+  const Node& x = nodes_[static_cast<std::size_t>(id)];
+  focal_.push_back({x.conflicts, x.f, x.t, id});
+  std::push_heap(focal_.begin(), focal_.end(), [](const FocalItem& a, const FocalItem& b) {
+    return focal_after(a.conflicts, a.f, a.t, a.node, b.conflicts, b.f, b.t, b.node);
+  });
+}
+
+void FocalSpaceTimeSearch::open_node(int id) {
+  const int f = nodes_[static_cast<std::size_t>(id)].f;
+  if (static_cast<std::size_t>(f) >= buckets_.size()) {
+    buckets_.resize(static_cast<std::size_t>(f) + 1);
+    open_count_.resize(static_cast<std::size_t>(f) + 1, 0);
+  }
+  buckets_[static_cast<std::size_t>(f)].push_back(id);
+  ++open_count_[static_cast<std::size_t>(f)];
+  if (f <= bound_) push_focal(id);
+}
+
+FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
+                                          const AgentConstraints& constraints,
+                                          const ReservationTable& soft, double w,
+                                          const Stopwatch* clock, double time_limit_s) {
+  nodes_.clear();
+  focal_.clear();
+  for (auto& b : buckets_) b.clear();
+  std::fill(open_count_.begin(), open_count_.end(), 0);
+  index_.clear();
+  if (dist_(start, goal) == DistanceTable::kUnreachable) return {};
+
+  // The constraints, and the time T after which nothing changes.
+  int last = std::max(soft.settle_time(), constraints.finish_after + 1);
+  int earliest_finish = constraints.finish_after + 1;
+  std::unordered_set<std::uint64_t> vertex, edge;
+  const auto cells = static_cast<std::uint64_t>(grid_.size());
+  for (const auto& [c, t] : constraints.vertex) {
+    vertex.insert(static_cast<std::uint64_t>(c) << 32 | static_cast<std::uint32_t>(t));
+    last = std::max(last, t);
+    if (c == goal) earliest_finish = std::max(earliest_finish, t + 1);
+  }
+  for (const auto& [from, to, t] : constraints.edge) {
+    edge.insert((static_cast<std::uint64_t>(from) * cells + static_cast<std::uint64_t>(to)) << 32 |
+                static_cast<std::uint32_t>(t));
+    last = std::max(last, t + 1);
+  }
+  std::vector<Cell> banned_cells;
+  bool goal_banned = false;
+  for (const auto& [c, t] : constraints.from_time) {
+    auto& b = banned_from_[static_cast<std::size_t>(c)];
+    if (b == kNever) banned_cells.push_back(c);
+    b = std::min(b, t);
+    last = std::max(last, t);
+    goal_banned |= c == goal;
+  }
+  struct Unban {  // banned_from_ is a member: restore it on every exit
+    std::vector<int>& banned;
+    std::vector<Cell>& cells;
+    ~Unban() {
+      for (const Cell c : cells) banned[static_cast<std::size_t>(c)] = kNever;
+    }
+  } unban{banned_from_, banned_cells};
+  if (goal_banned || banned_from_[static_cast<std::size_t>(start)] <= 0) return {};
+  const int merged = last + 1;
+  const auto key = [&](Cell c, int t, bool finish) {
+    return ((static_cast<std::uint64_t>(c) * static_cast<std::uint64_t>(merged + 1) +
+             static_cast<std::uint64_t>(std::min(t, merged)))
+            << 1) |
+           static_cast<std::uint64_t>(finish);
+  };
+  const auto h = [&](Cell c, int t) { return std::max(dist_(c, goal), earliest_finish - t); };
+  const auto allowed = [&](Cell from, Cell to, int t) {  // the step t -> t+1
+    if (t + 1 >= banned_from_[static_cast<std::size_t>(to)]) return false;
+    if (!vertex.empty() &&
+        vertex.count(static_cast<std::uint64_t>(to) << 32 | static_cast<std::uint32_t>(t + 1)))
+      return false;
+    return from == to || edge.empty() ||
+           !edge.count((static_cast<std::uint64_t>(from) * cells + static_cast<std::uint64_t>(to))
+                           << 32 |
+                       static_cast<std::uint32_t>(t));
+  };
+  // Conflicts of finishing at `goal` at t: another robot there later.
+  const auto finish_conflicts = [&](int t) {
+    return soft.empty() ? 0
+                        : (soft.last_occupied(goal, ReservationTable::kForever - 1) > t ? 1 : 0);
+  };
+
+  int f_min = h(start, 0);
+  bound_ = static_cast<int>(std::floor(w * f_min + 1e-9));
+  int open_total = 0;
+  const auto add = [&](Cell c, int t, int f, int conflicts, int parent, bool finish) {
+    const std::uint64_t k = key(c, t, finish);
+    auto [it, fresh] = index_.try_emplace(k, static_cast<int>(nodes_.size()));
+    if (!fresh) {
+      Node& old = nodes_[static_cast<std::size_t>(it->second)];
+      if (old.t < t || (old.t == t && (old.closed || old.conflicts <= conflicts))) return;
+      if (old.t == t) {  // same state, fewer conflicts: update in place
+        old.conflicts = conflicts;
+        old.parent = parent;
+        if (old.f <= bound_) push_focal(it->second);
+        return;
+      }
+      // An earlier arrival at a merged state replaces the later one (reopened if expanded).
+      if (!old.closed) {
+        --open_count_[static_cast<std::size_t>(old.f)];
+        --open_total;
+      }
+      old.closed = true;
+      it->second = static_cast<int>(nodes_.size());
+    }
+    nodes_.push_back({c, t, f, conflicts, parent, finish, false});
+    ++open_total;
+    open_node(static_cast<int>(nodes_.size()) - 1);
+  };
+  if (start == goal && earliest_finish <= 0)
+    add(start, 0, 0, finish_conflicts(0), -1, true);
+  else
+    add(start, 0, f_min, 0, -1, false);
+
+  std::array<Cell, 4> nb;
+  std::int64_t local = 0;
+  while (open_total > 0) {
+    // Raise f_min to the cheapest open f, and FOCAL's bound with it.
+    while (open_count_[static_cast<std::size_t>(f_min)] == 0) ++f_min;
+    const int new_bound = static_cast<int>(std::floor(w * f_min + 1e-9));
+    for (int f = bound_ + 1; f <= new_bound && static_cast<std::size_t>(f) < buckets_.size(); ++f)
+      for (const int id : buckets_[static_cast<std::size_t>(f)])
+        if (!nodes_[static_cast<std::size_t>(id)].closed) push_focal(id);
+    bound_ = std::max(bound_, new_bound);
+    // Pop the best current FOCAL entry (stale entries: closed, or conflicts since improved).
+    int id = -1;
+    while (id < 0) {
+      std::pop_heap(focal_.begin(), focal_.end(), [](const FocalItem& a, const FocalItem& b) {
+        return focal_after(a.conflicts, a.f, a.t, a.node, b.conflicts, b.f, b.t, b.node);
+      });
+      const FocalItem item = focal_.back();
+      focal_.pop_back();
+      const Node& x = nodes_[static_cast<std::size_t>(item.node)];
+      if (!x.closed && x.conflicts == item.conflicts) id = item.node;
+    }
+    Node& node = nodes_[static_cast<std::size_t>(id)];
+    node.closed = true;
+    --open_count_[static_cast<std::size_t>(node.f)];
+    --open_total;
+    if (node.finish) {
+      FocalPath out;
+      out.lower_bound = f_min;
+      out.path.resize(static_cast<std::size_t>(node.t) + 1);
+      for (int n = id; n >= 0; n = nodes_[static_cast<std::size_t>(n)].parent)
+        out.path[static_cast<std::size_t>(nodes_[static_cast<std::size_t>(n)].t)] =
+            nodes_[static_cast<std::size_t>(n)].cell;
+      expansions_ += local;
+      return out;
+    }
+    ++local;
+    if ((local & 1023) == 0 && clock && clock->seconds() >= time_limit_s) break;
+    const Cell cell = node.cell;
+    const int t = node.t, conflicts = node.conflicts, nt = t + 1;
+    const int k = grid_.neighbors(cell, nb);
+    for (int i = 0; i <= k; ++i) {
+      const Cell c = i < k ? nb[static_cast<std::size_t>(i)] : cell;  // i == k: wait
+      if (!allowed(cell, c, t)) continue;
+      int nc = conflicts;
+      if (!soft.empty()) {
+        nc += soft.vertex_count(c, nt);
+        if (c != cell) nc += soft.edge_count(cell, c, t);
+      }
+      add(c, nt, nt + h(c, nt), nc, id, false);
+      if (c == goal && c != cell && nt >= earliest_finish)
+        add(c, nt, nt, nc + finish_conflicts(nt), id, true);
+    }
+  }
+  expansions_ += local;
+  return {};
+}
+
+}  // namespace m2m

@@ -1,0 +1,87 @@
+#pragma once
+// The low level of ECBS (Barer, Sharon, Stern & Felner, SoCS 2014, §4): a focal search over
+// (cell, time) for one robot, from its start (t = 0) to its goal, under its own CBS constraints.
+// OPEN is ordered by f = g + h (g = t; h the exact distance of grid/distance_table.hpp, raised to
+// the earliest time the robot may finish); FOCAL holds the open nodes with f <= w * f_min and is
+// ordered by the number of conflicts with the other robots' paths (`soft`), then f, then larger
+// t. The search pops from FOCAL, so the path found costs at most w * f_min, and f_min at that
+// moment is a lower bound on the robot's optimal cost under its constraints (returned beside it;
+// ECBS sums them into the node's lower bound).
+//
+// Goal holding is exact: a robot rests at its goal from its finish time on, and the finish time
+// is the time of its last arrival there (by a move, or t = 0 when it starts there). The robot may
+// finish at t only when no vertex constraint forbids the goal at t or later and t > every
+// `finish_after` of its constraints (the length constraint of a target conflict). Finishing nodes
+// are their own search states, so a robot may still pass through its goal early.
+//
+// The search is finite without a guessed horizon: after the time T of its last constraint and of
+// the last move in `soft`, the world is static, so states (cell, t > T) are merged into
+// (cell, T + 1), keeping the earliest t. An unreachable goal empties OPEN. It also stops when
+// `clock` passes `time_limit_s`.
+#include <cstdint>
+#include <limits>
+#include <tuple>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "grid/distance_table.hpp"
+#include "grid/grid.hpp"
+#include "mapf/planner.hpp"
+#include "mapf/reservation_table.hpp"
+#include "util/budget.hpp"
+
+namespace m2m {
+
+// One robot's constraints, as the high level of ECBS collects them.
+struct AgentConstraints {
+  std::vector<std::pair<Cell, int>> vertex;       // not at cell at time t
+  std::vector<std::tuple<Cell, Cell, int>> edge;  // no move from -> to during t -> t+1
+  std::vector<std::pair<Cell, int>> from_time;    // not at cell at any time >= t
+  int finish_after = -1;                          // the rest at the goal begins after this
+};
+
+struct FocalPath {
+  Path path;             // empty: none found (or out of time)
+  int lower_bound = -1;  // f_min when the path was popped
+};
+
+class FocalSpaceTimeSearch {
+ public:
+  FocalSpaceTimeSearch(const Grid& grid, const DistanceTable& dist);
+
+  FocalPath find_path(Cell start, Cell goal, const AgentConstraints& constraints,
+                      const ReservationTable& soft, double w, const Stopwatch* clock = nullptr,
+                      double time_limit_s = std::numeric_limits<double>::infinity());
+
+  std::int64_t expansions() const { return expansions_; }
+
+ private:
+  struct Node {
+    Cell cell;
+    int t;
+    int f;
+    int conflicts;
+    int parent;
+    bool finish;  // the robot rests at the goal from t
+    bool closed;  // expanded, or replaced by an earlier-t node of the same merged state
+  };
+  struct FocalItem {
+    int conflicts, f, t, node;
+  };
+  void open_node(int id);
+  void push_focal(int id);
+
+  const Grid& grid_;
+  const DistanceTable& dist_;
+  std::vector<Node> nodes_;
+  std::vector<FocalItem> focal_;
+  std::vector<std::vector<int>> buckets_;  // open node ids by f (closed ones skipped lazily)
+  std::vector<int> open_count_;            // open nodes by f
+  std::unordered_map<std::uint64_t, int> index_;
+  std::vector<int> banned_from_;  // per cell: the time from which from_time forbids it
+  int bound_ = 0;                 // floor(w * f_min): FOCAL holds the open nodes with f <= bound
+  std::int64_t expansions_ = 0;
+};
+
+}  // namespace m2m
