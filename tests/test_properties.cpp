@@ -1,7 +1,8 @@
 // Property tests over long randomized runs (issue #7, "Invariants over long runs"): every
 // allocator of the builtin registry (iterated by name, so a new one is covered without a change
 // here) with the pbs planner, on the three 27x50 layouts at the paper's densities 30/60/90%
-// (Table III), checked after every tick by test::SimObserver (tests/sim_observer.hpp). Allocators
+// (Table III), checked after every tick by test::SimObserver (tests/sim_observer.hpp); and every
+// allocator with each other registered planner, in shorter runs. Allocators
 // run on iteration budgets only and pbs keeps its defaults (its 1 s clock is far above these runs'
 // solves, except with 100 robots, see below), so a run is reproducible from its allocator, map,
 // density, robots and seed, and a failure names the tick.
@@ -72,9 +73,10 @@ SimParams sim_params(const Case& c, const std::string& allocator_name) {
 // Runs `c` with `allocator_name`, checking the invariants after every tick; the first violation
 // fails the test with its tick. `planner_params` null: the planner's defaults.
 Outcome run_observed(const std::string& allocator_name, const Case& c,
-                     const YAML::Node& planner_params = YAML::Node()) {
+                     const YAML::Node& planner_params = YAML::Node(),
+                     const std::string& planner_name = "pbs") {
   auto allocator = make_allocator(allocator_name);
-  auto planner = registries().planners.make("pbs", planner_params, "test", "planner");
+  auto planner = registries().planners.make(planner_name, planner_params, "test", "planner");
   const SimParams p = sim_params(c, allocator_name);
   Simulation sim(warehouse(c.map), *allocator, *planner, p);
   test::SimObserver observer(sim, allocator->beta(), p.tasks.max_active);
@@ -138,6 +140,36 @@ TEST_CASE("Lifelong invariants hold after every tick for every registered alloca
         CHECK(o.metrics.collisions == 0);
         CHECK(o.metrics.tasks_completed > 0);
         CHECK(mean_fill_deviation(o.fill, c.density) <= kFillBand);
+      }
+    }
+  }
+}
+
+// A planner's defaults, except an iteration budget without a clock when it has a budget (as for
+// the allocators above), so that a run does not depend on the machine's load.
+YAML::Node clockless_planner_params(const std::string& name) {
+  const auto planner = registries().planners.make(name, YAML::Node(), "test", "planner");
+  if (!planner->params().contains("budget")) return YAML::Node();
+  return YAML::Load("{budget: {iterations: 200, time_limit_s: .inf}}");
+}
+
+TEST_CASE("Lifelong invariants hold for every allocator with every other planner",
+          "[sim][properties]") {
+  // pbs is covered by the cases above; every other registered planner (iterated by name, so a
+  // new one is covered without a change here) runs every allocator once, on the three 27x50
+  // layouts in turn, with shorter runs and 20 robots to keep the suite fast under ASan.
+  static const std::vector<std::string> maps{"restricted", "open_top", "open"};
+  const std::vector<std::string> allocators = registries().allocators.names();
+  for (const std::string& planner : registries().planners.names()) {
+    if (planner == "pbs") continue;
+    const YAML::Node params = clockless_planner_params(planner);
+    for (std::size_t a = 0; a < allocators.size(); ++a) {
+      const Case c{maps[a % 3], a % 2 ? 0.6 : 0.3, 20, a + 1, 300};
+      DYNAMIC_SECTION(planner << " with " << allocators[a] << " on " << c.map << ", density "
+                              << c.density) {
+        const Outcome o = run_observed(allocators[a], c, params, planner);
+        CHECK(o.metrics.collisions == 0);
+        CHECK(o.metrics.tasks_completed > 0);
       }
     }
   }

@@ -40,6 +40,33 @@ void FocalSpaceTimeSearch::open_node(int id) {
   if (f <= bound_) push_focal(id);
 }
 
+void FocalSpaceTimeSearch::reset_index(std::uint64_t key_space) {
+  constexpr std::uint64_t kMaxFlat = std::uint64_t{1} << 23;
+  flat_ = key_space <= kMaxFlat;
+  index_.clear();
+  if (!flat_) return;
+  if (flat_stamps_.size() < key_space) {
+    const std::size_t size = std::max<std::size_t>(key_space, 2 * flat_stamps_.size());
+    flat_stamps_.assign(size, 0);
+    flat_values_.assign(size, -1);
+    stamp_ = 0;
+  }
+  if (++stamp_ == 0) {  // wrapped: clear once
+    std::fill(flat_stamps_.begin(), flat_stamps_.end(), 0);
+    stamp_ = 1;
+  }
+}
+
+int& FocalSpaceTimeSearch::slot(std::uint64_t key) {
+  if (!flat_) return index_.try_emplace(key, -1).first->second;
+  const auto k = static_cast<std::size_t>(key);
+  if (flat_stamps_[k] != stamp_) {
+    flat_stamps_[k] = stamp_;
+    flat_values_[k] = -1;
+  }
+  return flat_values_[k];
+}
+
 FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
                                           const AgentConstraints& constraints,
                                           const ReservationTable& soft, double w,
@@ -48,7 +75,6 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
   focal_.clear();
   for (auto& b : buckets_) b.clear();
   std::fill(open_count_.begin(), open_count_.end(), 0);
-  index_.clear();
   if (dist_(start, goal) == DistanceTable::kUnreachable) return {};
 
   // The constraints, and the time T after which nothing changes.
@@ -84,6 +110,7 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
   } unban{banned_from_, banned_cells};
   if (goal_banned || banned_from_[static_cast<std::size_t>(start)] <= 0) return {};
   const int merged = last + 1;
+  reset_index(static_cast<std::uint64_t>(merged + 1) * cells * 2);
   const auto key = [&](Cell c, int t, bool finish) {
     return ((static_cast<std::uint64_t>(c) * static_cast<std::uint64_t>(merged + 1) +
              static_cast<std::uint64_t>(std::min(t, merged)))
@@ -112,14 +139,14 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
   int open_total = 0;
   const auto add = [&](Cell c, int t, int f, int conflicts, int parent, bool finish) {
     const std::uint64_t k = key(c, t, finish);
-    auto [it, fresh] = index_.try_emplace(k, static_cast<int>(nodes_.size()));
-    if (!fresh) {
-      Node& old = nodes_[static_cast<std::size_t>(it->second)];
+    int& index = slot(k);
+    if (index >= 0) {
+      Node& old = nodes_[static_cast<std::size_t>(index)];
       if (old.t < t || (old.t == t && (old.closed || old.conflicts <= conflicts))) return;
       if (old.t == t) {  // same state, fewer conflicts: update in place
         old.conflicts = conflicts;
         old.parent = parent;
-        if (old.f <= bound_) push_focal(it->second);
+        if (old.f <= bound_) push_focal(index);
         return;
       }
       // An earlier arrival at a merged state replaces the later one (reopened if expanded).
@@ -128,8 +155,8 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
         --open_total;
       }
       old.closed = true;
-      it->second = static_cast<int>(nodes_.size());
     }
+    index = static_cast<int>(nodes_.size());
     nodes_.push_back({c, t, f, conflicts, parent, finish, false});
     ++open_total;
     open_node(static_cast<int>(nodes_.size()) - 1);

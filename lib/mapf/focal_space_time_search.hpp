@@ -71,6 +71,10 @@ class FocalSpaceTimeSearch {
   };
   void open_node(int id);
   void push_focal(int id);
+  // The node index of a state key: a flat stamped array when the key space is small (the 27x50
+  // and 61x100 maps), a hash map otherwise; cleared per search.
+  void reset_index(std::uint64_t key_space);
+  int& slot(std::uint64_t key);
 
   const Grid& grid_;
   const DistanceTable& dist_;
@@ -79,6 +83,10 @@ class FocalSpaceTimeSearch {
   std::vector<std::vector<int>> buckets_;  // open node ids by f (closed ones skipped lazily)
   std::vector<int> open_count_;            // open nodes by f
   std::unordered_map<std::uint64_t, int> index_;
+  bool flat_ = false;
+  std::vector<std::uint32_t> flat_stamps_;
+  std::vector<int> flat_values_;
+  std::uint32_t stamp_ = 0;
   std::vector<int> banned_from_;  // per cell: the time from which from_time forbids it
   int bound_ = 0;                 // floor(w * f_min): FOCAL holds the open nodes with f <= bound
   std::int64_t expansions_ = 0;

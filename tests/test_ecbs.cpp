@@ -1,0 +1,137 @@
+// ECBS (mapf/ecbs.hpp) and its plugin: hand-checked optimal instances (a swap through a corridor
+// pocket, target conflicts), on hundreds of random tiny instances every returned plan valid,
+// cost <= w x lower bound, lower bound <= the optimum, and with w = 1 the optimum itself (the
+// joint-state oracle of soc_oracle.hpp); the w parameter's range.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <limits>
+
+#include "grid/distance_table.hpp"
+#include "grid_fixture.hpp"
+#include "mapf/ecbs.hpp"
+#include "mapf/ecbs_planner.hpp"
+#include "mapf/plan_validation.hpp"
+#include "soc_oracle.hpp"
+#include "util/input_error.hpp"
+#include "util/rng.hpp"
+
+namespace {
+
+using m2m::Cell;
+
+m2m::PlanResult solve(const m2m::Grid& grid, const std::vector<Cell>& starts,
+                      const std::vector<Cell>& goals, double w,
+                      std::int64_t nodes = std::numeric_limits<std::int64_t>::max()) {
+  const m2m::DistanceTable dist(grid);
+  return m2m::solve_ecbs({&grid, &dist, starts, goals},
+                         m2m::Budget{nodes, std::numeric_limits<double>::infinity()},
+                         m2m::EcbsOptions{w});
+}
+
+void require_valid(const m2m::Grid& grid, const std::vector<Cell>& starts,
+                   const std::vector<Cell>& goals, const m2m::PlanResult& r) {
+  REQUIRE(r.success);
+  REQUIRE(m2m::validate_plan(grid, starts, goals, r.paths, 0).empty());
+}
+
+}  // namespace
+
+TEST_CASE("ECBS: two robots swap through a corridor with one pocket", "[ecbs]") {
+  // The robot nearer the pocket steps in (cost 5), the other passes (cost 3): 8.
+  const m2m::Grid g = m2m::test::grid_from_rows({"@.@@", "...."});
+  const std::vector<Cell> starts{g.at(1, 0), g.at(1, 3)}, goals{g.at(1, 3), g.at(1, 0)};
+  REQUIRE(m2m::test::optimal_soc(g, starts, goals) == 8);
+  const m2m::PlanResult r = solve(g, starts, goals, 1.0);
+  require_valid(g, starts, goals, r);
+  CHECK(m2m::sum_of_costs(r.paths) == 8);
+  CHECK(r.lower_bound == 8);
+}
+
+TEST_CASE("ECBS: target conflicts with a robot resting on its goal", "[ecbs]") {
+  // Robot 0's goal (0,2) lies on robot 1's way. Resting there early blocks robot 1, so robot 0
+  // waits in the bay below and finishes at t = 3 while robot 1 passes: 3 + 4 = 7. Once with
+  // robot 0 on its way to the goal, once starting on it.
+  const m2m::Grid g = m2m::test::grid_from_rows({".....", "@@.@@"});
+  for (const Cell start0 : {g.at(0, 3), g.at(0, 2)}) {
+    const std::vector<Cell> starts{start0, g.at(0, 0)}, goals{g.at(0, 2), g.at(0, 4)};
+    REQUIRE(m2m::test::optimal_soc(g, starts, goals) == 7);
+    for (const double w : {1.0, 1.5}) {
+      const m2m::PlanResult r = solve(g, starts, goals, w);
+      require_valid(g, starts, goals, r);
+      CHECK(m2m::sum_of_costs(r.paths) <= w * static_cast<double>(r.lower_bound));
+      if (w == 1.0) CHECK(m2m::sum_of_costs(r.paths) == 7);
+    }
+  }
+}
+
+TEST_CASE("ECBS fails within its budget on an unsolvable instance", "[ecbs]") {
+  // Two robots must pass each other in a corridor without a pocket.
+  const m2m::Grid g = m2m::test::grid_from_rows({"...."});
+  const std::vector<Cell> starts{g.at(0, 0), g.at(0, 3)}, goals{g.at(0, 3), g.at(0, 0)};
+  const m2m::PlanResult r = solve(g, starts, goals, 1.2, 200);
+  CHECK_FALSE(r.success);
+  CHECK(r.nodes == 200);
+}
+
+TEST_CASE("ECBS on random tiny instances: valid, within w of its bound, optimal with w = 1",
+          "[ecbs]") {
+  m2m::Rng rng(11);
+  int solved = 0, unsolvable = 0;
+  for (int k = 0; k < 300; ++k) {
+    const int agents = k % 3 == 0 ? 3 : 2;
+    const int h = static_cast<int>(m2m::uniform_int(rng, 2, 3));
+    const int w = static_cast<int>(m2m::uniform_int(rng, 3, agents == 3 ? 4 : 5));
+    std::vector<std::string> rows(static_cast<std::size_t>(h), std::string(w, '.'));
+    for (auto& row : rows)
+      for (char& ch : row)
+        if (m2m::uniform_real(rng) < 0.2) ch = '@';
+    const m2m::Grid g = m2m::test::grid_from_rows(rows);
+    std::vector<Cell> free;
+    for (Cell c = 0; c < g.size(); ++c)
+      if (g.passable(c)) free.push_back(c);
+    if (static_cast<int>(free.size()) < agents + 1) continue;
+    std::vector<Cell> starts, goals;
+    const auto draw = [&](std::vector<Cell>& out) {
+      while (static_cast<int>(out.size()) < agents) {
+        const Cell c = free[static_cast<std::size_t>(
+            m2m::uniform_int(rng, 0, static_cast<std::int64_t>(free.size()) - 1))];
+        if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+      }
+    };
+    draw(starts);
+    draw(goals);
+    const long long optimum = m2m::test::optimal_soc(g, starts, goals);
+    INFO("instance " << k << ": " << agents << " robots, optimum " << optimum);
+    for (const double weight : {1.0, 1.5}) {
+      // The hardest solvable instance here needs 4,606 nodes with w = 1; an unsolvable one
+      // would exhaust any budget (its constraint tree is infinite).
+      const m2m::PlanResult r = solve(g, starts, goals, weight, optimum < 0 ? 100 : 20000);
+      if (optimum < 0) {
+        CHECK_FALSE(r.success);
+        continue;
+      }
+      require_valid(g, starts, goals, r);
+      const long long cost = m2m::sum_of_costs(r.paths);
+      CHECK(r.lower_bound <= optimum);
+      CHECK(cost >= optimum);
+      CHECK(static_cast<double>(cost) <= weight * static_cast<double>(r.lower_bound) + 1e-9);
+      if (weight == 1.0) CHECK(cost == optimum);
+    }
+    (optimum < 0 ? unsolvable : solved) += 1;
+  }
+  CHECK(solved >= 150);  // the instances are mostly solvable, some not
+  CHECK(unsolvable >= 5);
+}
+
+TEST_CASE("ecbs plugin: w in [1, 10], echoed", "[ecbs]") {
+  m2m::PlannerRegistry registry("planner");
+  m2m::register_builtin_planners(registry);
+  const auto p = registry.make("ecbs", YAML::Load("{w: 1.5}"), "cfg.yaml", "planner");
+  CHECK(p->params()["w"] == 1.5);
+  CHECK(p->params()["budget"]["time_limit_s"] == 1.0);
+  for (const char* bad : {"{w: 0.9}", "{w: 10.5}", "{w: abc}"})
+    CHECK_THROWS_WITH(registry.make("ecbs", YAML::Load(bad), "cfg.yaml", "planner"),
+                      Catch::Contains("planner.w") && Catch::Contains("cfg.yaml"));
+  CHECK_THROWS_WITH(registry.make("ecbs", YAML::Load("{w: 0.9}"), "cfg.yaml", "planner"),
+                    Catch::Contains("[1, 10]"));
+}
