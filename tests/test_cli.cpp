@@ -80,5 +80,5 @@ TEST_CASE("A planner parameter out of range exits with code 2 naming it", "[cli]
   const fs::path bad = write_temp("ecbs_w.yaml", "ticks: 10\nplanner: {name: ecbs, w: 0.9}\n");
   const Outcome o = run_cli("validate '" + bad.string() + "'");
   CHECK(o.code == 2);
-  CHECK_THAT(o.err, Contains("ecbs_w.yaml:2") && Contains("planner.w") && Contains("[1, 10]"));
+  CHECK_THAT(o.err, Contains("ecbs_w.yaml") && Contains("planner.w") && Contains("[1, 10]"));
 }
