@@ -75,3 +75,21 @@ TEST_CASE("validate and list succeed on good input", "[cli]") {
   CHECK(run_cli("list").code == 0);
   CHECK(run_cli("map restricted --grid").code == 0);
 }
+
+TEST_CASE("pbs low_level and m2m plan's scenario size are checked", "[cli][sipp]") {
+  const fs::path cfg = write_temp(
+      "low.yaml",
+      "ticks: 10\nsweep: {method: [nearest], agents: [2]}\nplanner: {name: pbs, low_level: "
+      "dijkstra}\n");
+  const Outcome low = run_cli("validate '" + cfg.string() + "'");
+  CHECK(low.code == 2);
+  CHECK_THAT(low.err, Contains("low.yaml") && Contains("planner.low_level") &&
+                          Contains("expected one of: sipp, astar"));
+  // A scenario written for a 4 x 3 map, given the 27 x 50 restricted map.
+  const fs::path scen = write_temp("small.scen", "version 1\n0\tm.map\t4\t3\t0\t0\t3\t2\t5\n");
+  const Outcome plan = run_cli("plan restricted '" + scen.string() + "'");
+  CHECK(plan.code == 2);
+  CHECK_THAT(plan.err, Contains("small.scen:2") && Contains("4x3"));
+  fs::remove(cfg);
+  fs::remove(scen);
+}

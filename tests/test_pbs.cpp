@@ -30,10 +30,15 @@ m2m::Budget nodes(std::int64_t n) {
   return m2m::Budget{n, std::numeric_limits<double>::infinity()};
 }
 
-m2m::PlanResult solve(const m2m::Grid& grid, const std::vector<Cell>& starts,
+// The PBS tests run with both low levels (they give the same costs; [sipp] checks it).
+m2m::PbsLowLevel generate_low_level() {
+  return GENERATE(m2m::PbsLowLevel::kSipp, m2m::PbsLowLevel::kAStar);
+}
+
+m2m::PlanResult solve(m2m::PbsLowLevel low, const m2m::Grid& grid, const std::vector<Cell>& starts,
                       const std::vector<Cell>& goals, const m2m::Budget& budget, int window = 0) {
   const m2m::DistanceTable dist(grid);
-  return m2m::solve_pbs({&grid, &dist, starts, goals}, budget, m2m::PbsOptions{window});
+  return m2m::solve_pbs({&grid, &dist, starts, goals}, budget, m2m::PbsOptions{window, low});
 }
 
 // Minimum makespan by breadth-first search over joint states (tiny instances only); -1 when
@@ -80,6 +85,7 @@ int brute_force_makespan(const m2m::Grid& grid, const std::vector<Cell>& starts,
 }  // namespace
 
 TEST_CASE("PBS: two robots swap through a corridor with one pocket", "[pbs]") {
+  const m2m::PbsLowLevel low = generate_low_level();
   // Row 0 is a 1-wide corridor (0,0)..(0,4); (1,1) is the only pocket. Robot 0: (0,0) -> (0,4),
   // robot 1: (0,4) -> (0,0), both at distance 4. Someone must step into the pocket (+2 moves).
   //  - Robot 0 ducks: it is in the pocket at t=2 at the earliest; robot 1 passes (0,1) at t=3 and
@@ -92,7 +98,7 @@ TEST_CASE("PBS: two robots swap through a corridor with one pocket", "[pbs]") {
   const m2m::Grid grid = make_grid({".....", "@.@@@"});
   const std::vector<Cell> starts = {grid.at(0, 0), grid.at(0, 4)};
   const std::vector<Cell> goals = {grid.at(0, 4), grid.at(0, 0)};
-  const m2m::PlanResult r = solve(grid, starts, goals, nodes(100));
+  const m2m::PlanResult r = solve(low, grid, starts, goals, nodes(100));
   REQUIRE(r.success);
   CHECK(m2m::validate_plan(grid, starts, goals, r.paths, 0) == "");
   CHECK(m2m::sum_of_costs(r.paths) == 11);
@@ -103,6 +109,7 @@ TEST_CASE("PBS: two robots swap through a corridor with one pocket", "[pbs]") {
 }
 
 TEST_CASE("PBS: a robot backs out of a dead-end aisle and returns", "[pbs]") {
+  const m2m::PbsLowLevel low = generate_low_level();
   //  @ . @ @     (0,1) is the dead end of the aisle (0,1)-(1,1)
   //  @ . @ @
   //  . . . .     corridor
@@ -114,7 +121,7 @@ TEST_CASE("PBS: a robot backs out of a dead-end aisle and returns", "[pbs]") {
   const m2m::Grid grid = make_grid({"@.@@", "@.@@", "...."});
   const std::vector<Cell> starts = {grid.at(1, 1), grid.at(2, 3)};
   const std::vector<Cell> goals = {grid.at(1, 1), grid.at(0, 1)};
-  const m2m::PlanResult r = solve(grid, starts, goals, nodes(100));
+  const m2m::PlanResult r = solve(low, grid, starts, goals, nodes(100));
   REQUIRE(r.success);
   CHECK(m2m::validate_plan(grid, starts, goals, r.paths, 0) == "");
   CHECK(m2m::sum_of_costs(r.paths) == 8);
@@ -125,6 +132,7 @@ TEST_CASE("PBS: a robot backs out of a dead-end aisle and returns", "[pbs]") {
 }
 
 TEST_CASE("PBS: target conflict with a robot that has arrived", "[pbs]") {
+  const m2m::PbsLowLevel low = generate_low_level();
   // 2 x 4 open grid. Robot 0: (0,1) -> (0,2), arrives at t=1; robot 1: (0,0) -> (0,3) straight
   // through (0,2) at t=2, where robot 0 rests: the root's first conflict is a target conflict.
   // Either robot 1 detours through row 1 (cost 5, total 1 + 5) or robot 0 dodges robot 1 and
@@ -133,18 +141,19 @@ TEST_CASE("PBS: target conflict with a robot that has arrived", "[pbs]") {
   const m2m::Grid grid = make_grid({"....", "...."});
   const std::vector<Cell> starts = {grid.at(0, 1), grid.at(0, 0)};
   const std::vector<Cell> goals = {grid.at(0, 2), grid.at(0, 3)};
-  const m2m::PlanResult r = solve(grid, starts, goals, nodes(100));
+  const m2m::PlanResult r = solve(low, grid, starts, goals, nodes(100));
   REQUIRE(r.success);
   CHECK(m2m::validate_plan(grid, starts, goals, r.paths, 0) == "");
   CHECK(m2m::sum_of_costs(r.paths) == 6);
 }
 
 TEST_CASE("PBS fails within its budget on unsolvable instances", "[pbs]") {
+  const m2m::PbsLowLevel low = generate_low_level();
   // Two robots swapping ends of a 1-wide corridor: both children of the root fail at once.
   const m2m::Grid corridor = make_grid({"......"});
   const std::vector<Cell> starts = {corridor.at(0, 0), corridor.at(0, 5)};
   const std::vector<Cell> goals = {corridor.at(0, 5), corridor.at(0, 0)};
-  const m2m::PlanResult r = solve(corridor, starts, goals, nodes(1000));
+  const m2m::PlanResult r = solve(low, corridor, starts, goals, nodes(1000));
   CHECK_FALSE(r.success);
   CHECK(r.nodes == 1);
   CHECK(r.paths.empty());
@@ -152,13 +161,13 @@ TEST_CASE("PBS fails within its budget on unsolvable instances", "[pbs]") {
 
   // A goal walled off: the root fails, no node is expanded.
   const m2m::Grid walled = make_grid({"..@.."});
-  const m2m::PlanResult w = solve(walled, {walled.at(0, 0)}, {walled.at(0, 4)}, nodes(1000));
+  const m2m::PlanResult w = solve(low, walled, {walled.at(0, 0)}, {walled.at(0, 4)}, nodes(1000));
   CHECK_FALSE(w.success);
   CHECK(w.nodes == 0);
 
   // A zero budget expands nothing.
   const m2m::Grid open = make_grid({"...", "..."});
-  const m2m::PlanResult z = solve(open, {open.at(0, 0)}, {open.at(1, 2)}, nodes(0));
+  const m2m::PlanResult z = solve(low, open, {open.at(0, 0)}, {open.at(1, 2)}, nodes(0));
   CHECK_FALSE(z.success);
   CHECK(z.nodes == 0);
 
@@ -166,7 +175,7 @@ TEST_CASE("PBS fails within its budget on unsolvable instances", "[pbs]") {
   const m2m::Grid pocket = make_grid({".......", "@@@.@@@"});
   const std::vector<Cell> s3 = {pocket.at(0, 0), pocket.at(0, 1), pocket.at(0, 6)};
   const std::vector<Cell> g3 = {pocket.at(0, 6), pocket.at(0, 5), pocket.at(0, 0)};
-  const m2m::PlanResult p = solve(pocket, s3, g3, nodes(5));
+  const m2m::PlanResult p = solve(low, pocket, s3, g3, nodes(5));
   CHECK(p.nodes <= 5);
   if (p.success) CHECK(m2m::validate_plan(pocket, s3, g3, p.paths, 0) == "");
 }
@@ -249,12 +258,13 @@ std::string validate_window(const m2m::Grid& grid, const std::vector<Cell>& star
 }  // namespace
 
 TEST_CASE("PBS windowed: conflicts after the window are left alone", "[pbs]") {
+  const m2m::PbsLowLevel low = generate_low_level();
   // The 1-wide corridor swap is unsolvable, but the robots meet only at t=3: with w = 2 the
   // root's shortest paths are a valid windowed plan.
   const m2m::Grid grid = make_grid({"......."});
   const std::vector<Cell> starts = {grid.at(0, 0), grid.at(0, 6)};
   const std::vector<Cell> goals = {grid.at(0, 6), grid.at(0, 0)};
-  const m2m::PlanResult r = solve(grid, starts, goals, nodes(100), 2);
+  const m2m::PlanResult r = solve(low, grid, starts, goals, nodes(100), 2);
   REQUIRE(r.success);
   CHECK(r.valid_for == 2);
   CHECK(r.nodes == 1);
@@ -263,23 +273,24 @@ TEST_CASE("PBS windowed: conflicts after the window are left alone", "[pbs]") {
   // With w = 3 the meeting is inside the window: one robot waits a tick, and the plan is
   // collision-free for 3 ticks (they pass through each other later, which a replan after h <= w
   // ticks must sort out).
-  const m2m::PlanResult r3 = solve(grid, starts, goals, nodes(100), 3);
+  const m2m::PlanResult r3 = solve(low, grid, starts, goals, nodes(100), 3);
   REQUIRE(r3.success);
   CHECK(r3.nodes == 2);
   CHECK(validate_window(grid, starts, r3.paths, 3) == "");
   CHECK(m2m::sum_of_costs(r3.paths) == 6 + 7);
   // Full mode reports an unbounded validity.
-  const m2m::PlanResult full = solve(grid, {grid.at(0, 0)}, {grid.at(0, 3)}, nodes(10));
+  const m2m::PlanResult full = solve(low, grid, {grid.at(0, 0)}, {grid.at(0, 3)}, nodes(10));
   CHECK(full.valid_for == std::numeric_limits<int>::max());
 }
 
 TEST_CASE("PBS randomized: every returned plan is valid and no better than the oracle", "[pbs]") {
+  const m2m::PbsLowLevel low = generate_low_level();
   int solved = 0, oracle_checked = 0, windowed_solved = 0;
   const int runs = 300;
   for (int seed = 1; seed <= runs; ++seed) {
     m2m::Rng rng(static_cast<std::uint64_t>(seed));
     const RandomInstance ins = random_instance(rng);
-    const m2m::PlanResult r = solve(ins.grid, ins.starts, ins.goals, nodes(2000));
+    const m2m::PlanResult r = solve(low, ins.grid, ins.starts, ins.goals, nodes(2000));
     CHECK(r.nodes <= 2000);
     if (r.success) {
       ++solved;
@@ -298,7 +309,7 @@ TEST_CASE("PBS randomized: every returned plan is valid and no better than the o
       if (best < 0) CHECK_FALSE(r.success);
       if (r.success) CHECK(m2m::makespan(r.paths) >= best);
     }
-    const m2m::PlanResult wr = solve(ins.grid, ins.starts, ins.goals, nodes(2000), 3);
+    const m2m::PlanResult wr = solve(low, ins.grid, ins.starts, ins.goals, nodes(2000), 3);
     if (wr.success) {
       ++windowed_solved;
       INFO("seed " << seed << " windowed");
@@ -326,6 +337,14 @@ TEST_CASE("pbs plugin: parameters, defaults and registration", "[pbs]") {
   CHECK(def->params()["window"] == 0);
   CHECK(def->params()["replan_every"] == 5);
   CHECK(def->params()["budget"]["time_limit_s"] == 1.0);
+  CHECK(def->params()["low_level"] == "sipp");
+  CHECK(registry.make("pbs", YAML::Load("{low_level: astar}"), "cfg.yaml", "planner")
+            ->params()["low_level"] == "astar");
+  CHECK_THROWS_WITH(
+      registry.make("pbs", YAML::Load("{low_level: dijkstra}"), "cfg.yaml", "planner"),
+      Catch::Contains("cfg.yaml:1") && Catch::Contains("planner.low_level") &&
+          Catch::Contains("unknown value 'dijkstra'") &&
+          Catch::Contains("expected one of: sipp, astar"));
 
   const auto win =
       registry.make("pbs", YAML::Load("{window: 5, replan_every: 5, budget: {iterations: 50}}"),

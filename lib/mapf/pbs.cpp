@@ -8,6 +8,7 @@
 
 #include "mapf/plan_validation.hpp"
 #include "mapf/reservation_table.hpp"
+#include "mapf/sipp.hpp"
 #include "mapf/space_time_astar.hpp"
 
 namespace m2m {
@@ -34,7 +35,9 @@ class PbsSearch {
         n_(static_cast<int>(problem.starts.size())),
         words_((n_ + 63) / 64),
         window_(options.window > 0 ? options.window : SpaceTimeAStar::kNoWindow),
+        low_level_(options.low_level),
         astar_(*problem.grid, *problem.dist),
+        sipp_(*problem.grid, *problem.dist),
         hard_(problem.grid->size()),
         soft_(problem.grid->size()),
         tracker_(budget),
@@ -142,9 +145,12 @@ class PbsSearch {
       }
     }
     ++result_.low_level_calls;
-    Path path = astar_.find_path(problem_.starts[static_cast<std::size_t>(i)],
-                                 problem_.goals[static_cast<std::size_t>(i)], hard_, soft_, window_,
-                                 &clock_, budget_.time_limit_s);
+    const Cell start = problem_.starts[static_cast<std::size_t>(i)];
+    const Cell goal = problem_.goals[static_cast<std::size_t>(i)];
+    Path path =
+        low_level_ == PbsLowLevel::kSipp
+            ? sipp_.find_path(start, goal, hard_, soft_, window_, &clock_, budget_.time_limit_s)
+            : astar_.find_path(start, goal, hard_, soft_, window_, &clock_, budget_.time_limit_s);
     if (path.empty()) return false;
     Path& slot = node.paths[static_cast<std::size_t>(i)];
     node.cost += path_cost(path) - (slot.empty() ? 0 : path_cost(slot));
@@ -199,7 +205,9 @@ class PbsSearch {
   const PlanningProblem& problem_;
   Budget budget_;
   int n_, words_, window_;
+  PbsLowLevel low_level_;
   SpaceTimeAStar astar_;
+  Sipp sipp_;
   ReservationTable hard_, soft_;
   Stopwatch clock_;
   BudgetTracker tracker_;

@@ -6,7 +6,7 @@
 // and b gives two children, one adding a > b and one b > a to the priority order. A child replans
 // the newly lower robot and then, in topological order, every robot below it whose path conflicts
 // with a robot of higher priority, each against the paths of all its higher-priority robots (the
-// space-time A* of space_time_astar.hpp). A child whose replanning fails is dropped; of the two
+// low-level search, SIPP or space-time A*). A child whose replanning fails is dropped; of the two
 // children the cheaper (sum of costs) is explored first. The search ends at the first
 // conflict-free node, or fails when the tree is exhausted or the budget ends (nodes expanded,
 // wall time).
@@ -19,8 +19,13 @@
 
 namespace m2m {
 
+// The low-level search: SIPP (sipp.hpp, the default, as in the public PBS) or space-time A*
+// (space_time_astar.hpp). Both return shortest paths under the same constraints.
+enum class PbsLowLevel { kSipp, kAStar };
+
 struct PbsOptions {
   int window = 0;  // 0: full paths
+  PbsLowLevel low_level = PbsLowLevel::kSipp;
 };
 
 PlanResult solve_pbs(const PlanningProblem& problem, const Budget& budget,

@@ -1,6 +1,7 @@
 #include "mapf/pbs_planner.hpp"
 
 #include <limits>
+#include <string>
 
 namespace m2m {
 
@@ -9,6 +10,9 @@ PbsParams read_pbs_params(ParamReader& reader) {
   reader.read("budget", p.budget);
   reader.read("window", p.window, 0, 1000000);
   reader.read("replan_every", p.replan_every, 1, 1000000);
+  std::string low_level = "sipp";
+  reader.read("low_level", low_level, {"sipp", "astar"});
+  p.low_level = low_level == "astar" ? PbsLowLevel::kAStar : PbsLowLevel::kSipp;
   if (p.window > 0 && p.replan_every > p.window)
     reader.fail("replan_every", std::string("expected at most window (") +
                                     std::to_string(p.window) +
@@ -27,6 +31,7 @@ nlohmann::json default_echo(const PbsParams& p) {
                                       : nlohmann::json(p.budget.time_limit_s)}};
   j["window"] = p.window;
   j["replan_every"] = p.replan_every;
+  j["low_level"] = p.low_level == PbsLowLevel::kAStar ? "astar" : "sipp";
   return j;
 }
 
@@ -36,13 +41,13 @@ PbsPlanner::PbsPlanner(PbsParams params, nlohmann::json echo)
     : params_(params), echo_(echo.is_null() ? default_echo(params_) : std::move(echo)) {}
 
 PlanResult PbsPlanner::plan(const PlanningProblem& problem, const Budget& budget) {
-  return solve_pbs(problem, budget, PbsOptions{params_.window});
+  return solve_pbs(problem, budget, PbsOptions{params_.window, params_.low_level});
 }
 
 void register_pbs_planner(PlannerRegistry& registry) {
   registry.add({"pbs",
-                "Priority-Based Search (Ma et al. 2019), space-time A* low level; optional RHCR "
-                "window (window, replan_every)",
+                "Priority-Based Search (Ma et al. 2019), SIPP or space-time A* low level "
+                "(low_level); optional RHCR window (window, replan_every)",
                 [](ParamReader& reader) -> std::unique_ptr<Planner> {
                   const PbsParams p = read_pbs_params(reader);
                   return std::make_unique<PbsPlanner>(p, reader.echo());

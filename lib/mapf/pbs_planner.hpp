@@ -14,10 +14,11 @@ struct PbsParams {
   Budget budget{100000, 1.0};
   int window = 0;        // w: resolve conflicts only within w ticks (0: full paths, the paper's)
   int replan_every = 5;  // h: windowed mode replans every h ticks (ignored when window = 0)
+  PbsLowLevel low_level = PbsLowLevel::kSipp;  // `low_level: sipp | astar`
 };
 
-// Reads {budget: {iterations, time_limit_s}, window, replan_every}; replan_every <= window when
-// windowed (otherwise robots would execute unchecked ticks).
+// Reads {budget: {iterations, time_limit_s}, window, replan_every, low_level}; replan_every <=
+// window when windowed (otherwise robots would execute unchecked ticks).
 PbsParams read_pbs_params(ParamReader& reader);
 
 class PbsPlanner : public Planner {

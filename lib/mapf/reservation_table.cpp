@@ -53,6 +53,37 @@ int ReservationTable::edge_count(Cell from, Cell to, int t) const {
   return n;
 }
 
+int ReservationTable::occupied_count(Cell c, int t0, int t1) const {
+  int n = 0;
+  for (const Entry& e : cells_[static_cast<std::size_t>(c)]) n += (e.t0 <= t1 && t0 <= e.t1);
+  return n;
+}
+
+void ReservationTable::safe_intervals(Cell c, int limit, std::vector<TimeInterval>& out) const {
+  const auto& list = cells_[static_cast<std::size_t>(c)];
+  const std::size_t first = out.size();
+  // The occupied intervals, clipped to the limit, sorted; then their complement. Robots of the
+  // table need not be collision-free among themselves, so occupied intervals may overlap.
+  for (const Entry& e : list)
+    if (e.t0 <= limit) out.push_back({e.t0, std::min(e.t1, limit)});
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
+            [](const TimeInterval& a, const TimeInterval& b) { return a.lo < b.lo; });
+  const std::size_t end = out.size();
+  int free_from = 0;  // every time before it is covered or already emitted
+  for (std::size_t k = first; k < end; ++k) {
+    const TimeInterval occ = out[k];
+    if (occ.lo > free_from) out.push_back({free_from, occ.lo - 1});
+    if (occ.hi == kForever) {
+      free_from = kForever;
+      break;
+    }
+    free_from = std::max(free_from, occ.hi + 1);
+  }
+  if (free_from != kForever) out.push_back({free_from, kForever});
+  out.erase(out.begin() + static_cast<std::ptrdiff_t>(first),
+            out.begin() + static_cast<std::ptrdiff_t>(end));
+}
+
 int ReservationTable::last_occupied(Cell c, int limit) const {
   int last = -1;
   for (const Entry& e : cells_[static_cast<std::size_t>(c)])

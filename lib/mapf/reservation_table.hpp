@@ -13,6 +13,11 @@
 
 namespace m2m {
 
+// A closed time interval [lo, hi]; hi = ReservationTable::kForever for "from lo on".
+struct TimeInterval {
+  int lo, hi;
+};
+
 class ReservationTable {
  public:
   static constexpr int kForever = std::numeric_limits<int>::max();
@@ -31,6 +36,13 @@ class ReservationTable {
   // The last time <= limit at which some robot is at c (limit if one rests there by then); -1 if
   // none.
   int last_occupied(Cell c, int limit) const;
+  // Robots at cell c at some time in [t0, t1].
+  int occupied_count(Cell c, int t0, int t1) const;
+  // Appends to `out`, in increasing order, the maximal intervals of times at which no robot is at
+  // c (SIPP's safe intervals, Phillips & Likhachev 2011), counting only occupancy at times <=
+  // limit: the last interval always lasts forever unless a robot rests at c from a time <= limit
+  // on with limit = kForever.
+  void safe_intervals(Cell c, int limit, std::vector<TimeInterval>& out) const;
   // The time by which every robot of the table has reached its last cell (0 when empty): after it
   // nothing changes.
   int settle_time() const { return settle_time_; }

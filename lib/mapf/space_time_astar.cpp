@@ -22,26 +22,6 @@ std::uint64_t mix(std::uint64_t x) {
 SpaceTimeAStar::SpaceTimeAStar(const Grid& grid, const DistanceTable& dist)
     : grid_(grid), dist_(dist), keys_(1024, kEmptyKey), values_(1024, -1) {}
 
-void SpaceTimeAStar::push(int node) {
-  const Node& x = nodes_[static_cast<std::size_t>(node)];
-  constexpr std::uint64_t kField = (std::uint64_t{1} << 21) - 1;
-  const std::uint64_t order =
-      (static_cast<std::uint64_t>(x.f) << 42) |
-      (std::min<std::uint64_t>(static_cast<std::uint64_t>(x.conflicts), kField) << 21) |
-      (kField - std::min<std::uint64_t>(static_cast<std::uint64_t>(x.t), kField));
-  heap_.push_back({order, node});
-  std::push_heap(heap_.begin(), heap_.end(),
-                 [](const HeapItem& a, const HeapItem& b) { return a.order > b.order; });
-}
-
-int SpaceTimeAStar::pop() {
-  std::pop_heap(heap_.begin(), heap_.end(),
-                [](const HeapItem& a, const HeapItem& b) { return a.order > b.order; });
-  const int n = heap_.back().node;
-  heap_.pop_back();
-  return n;
-}
-
 void SpaceTimeAStar::reset_index(std::uint64_t key_space) {
   constexpr std::uint64_t kMaxFlat = std::uint64_t{1} << 22;
   flat_ = key_space <= kMaxFlat;
@@ -188,11 +168,11 @@ Path SpaceTimeAStar::find_path(Cell start, Cell goal, const ReservationTable& ha
   nodes_.push_back({start, 0, h0, 0, -1});
   closed_.push_back(0);
   *slot(key(start, 0)) = 0;
-  push(0);
+  heap_.push(h0, 0, 0, 0);
   std::array<Cell, 4> nb;
   std::int64_t local_expansions = 0;
   while (!heap_.empty()) {
-    const int id = pop();
+    const int id = heap_.pop();
     const Node node = nodes_[static_cast<std::size_t>(id)];
     int* best = slot(key(node.cell, node.t));
     if (*best != id || closed_[static_cast<std::size_t>(id)]) continue;  // stale heap entry
@@ -236,7 +216,7 @@ Path SpaceTimeAStar::find_path(Cell start, Cell goal, const ReservationTable& ha
       *s = nid;  // before push_back: `s` points into values_, not nodes_
       nodes_.push_back({c, nt, nt + h, conflicts, id});
       closed_.push_back(0);
-      push(nid);
+      heap_.push(nt + h, conflicts, nt, nid);
     }
   }
   expansions_ += local_expansions;

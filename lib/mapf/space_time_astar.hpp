@@ -27,6 +27,7 @@
 #include "grid/grid.hpp"
 #include "mapf/planner.hpp"
 #include "mapf/reservation_table.hpp"
+#include "mapf/search_heap.hpp"
 #include "util/budget.hpp"
 
 namespace m2m {
@@ -55,12 +56,6 @@ class SpaceTimeAStar {
     int conflicts;
     int parent;
   };
-  struct HeapItem {
-    std::uint64_t order;  // f, then conflicts, then -t, packed: smaller pops first
-    int node;
-  };
-  void push(int node);
-  int pop();
   // Closed/open index on (cell, time) keys: a flat stamped array when cells x time layers is
   // small (the 27x50 maps), open addressing otherwise; cleared per search.
   void reset_index(std::uint64_t key_space);
@@ -71,7 +66,7 @@ class SpaceTimeAStar {
   const Grid& grid_;
   const DistanceTable& dist_;
   std::vector<Node> nodes_;
-  std::vector<HeapItem> heap_;
+  SearchHeap heap_;
   std::vector<char> closed_;
   std::vector<std::uint64_t> keys_;
   std::vector<int> values_;

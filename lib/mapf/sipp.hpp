@@ -1,0 +1,82 @@
+#pragma once
+// Safe-interval path planning (SIPP, Phillips & Likhachev, ICRA 2011), PBS's default low level
+// (issue 11; the public PBS of Ma et al. 2019 uses it too). Same contract as SpaceTimeAStar
+// (space_time_astar.hpp): a shortest path for one robot from its start (t = 0) to its goal that
+// avoids the paths of the higher-priority robots (`hard`: no vertex conflict, no swap, a hard
+// robot resting at the end of its path blocks that cell forever from its arrival on), finishing
+// at the goal only at a time after which no hard robot ever enters the goal (goal holding: the
+// robot stays there). Ties between equal f break by fewer conflicts with `soft`, then larger g;
+// constraints and soft conflicts count only up to `window`.
+//
+// The algorithm. A cell's safe intervals are the maximal time intervals in which no hard robot is
+// there (ReservationTable::safe_intervals). A search state is (cell, safe interval); its g is the
+// earliest arrival time, which dominates every later arrival in the same interval because the
+// robot can wait there. A successor of (u, [lo_u, hi_u], g) is every safe interval [lo_v, hi_v]
+// of a neighbour v that overlaps [g + 1, hi_u + 1]; the robot leaves u at max(g, lo_v - 1), the
+// earliest departure that lands inside the interval. A swap with a hard robot is only possible
+// when the robot leaves u at hi_u (the swapping robot enters u at hi_u + 1), so that one
+// departure is checked against the table's edges. The goal is reached in the goal's last safe
+// interval (the one lasting forever); the heuristic is the exact DistanceTable, so the first such
+// state popped is optimal and the cost equals space-time A*'s (the [sipp] oracle test checks it).
+// The number of states is the number of safe intervals, so an unreachable goal fails quickly.
+//
+// Soft conflicts (robots of no priority relation) only break ties: a transition counts the soft
+// robots met while waiting at u, at v on arrival and swapped with on the way, and a state keeps
+// its earliest arrival (the fewest conflicts among equal arrivals), so the count is a heuristic,
+// not the minimum over all shortest paths.
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "grid/distance_table.hpp"
+#include "grid/grid.hpp"
+#include "mapf/planner.hpp"
+#include "mapf/reservation_table.hpp"
+#include "mapf/search_heap.hpp"
+#include "util/budget.hpp"
+
+namespace m2m {
+
+class Sipp {
+ public:
+  static constexpr int kNoWindow = std::numeric_limits<int>::max();
+
+  Sipp(const Grid& grid, const DistanceTable& dist);
+
+  // A shortest path under the constraints, ending at `goal`; empty when there is none or when
+  // `clock` passes `time_limit_s`.
+  Path find_path(Cell start, Cell goal, const ReservationTable& hard, const ReservationTable& soft,
+                 int window = kNoWindow, const Stopwatch* clock = nullptr,
+                 double time_limit_s = std::numeric_limits<double>::infinity());
+
+  // Conflicts of the last path found with `soft` (within the window), as counted above.
+  int last_conflicts() const { return last_conflicts_; }
+  std::int64_t expansions() const { return expansions_; }
+
+ private:
+  struct Node {
+    Cell cell;
+    int interval;  // index into intervals_
+    int t;         // arrival time
+    int conflicts;
+    int parent;
+  };
+  // The safe intervals of c in this search, computed on first use: [first, first + count) in
+  // intervals_.
+  std::pair<int, int> intervals_of(Cell c, const ReservationTable& hard, int window);
+
+  const Grid& grid_;
+  const DistanceTable& dist_;
+  std::vector<Node> nodes_;
+  SearchHeap heap_;
+  std::vector<char> closed_;             // by node
+  std::vector<TimeInterval> intervals_;  // this search's safe intervals, grouped by cell
+  std::vector<int> best_;                // by interval: the node with the earliest arrival, or -1
+  std::vector<std::uint32_t> cell_stamp_;
+  std::vector<int> cell_first_, cell_count_;
+  std::uint32_t stamp_ = 0;
+  int last_conflicts_ = 0;
+  std::int64_t expansions_ = 0;
+};
+
+}  // namespace m2m
