@@ -1,4 +1,4 @@
-// The `m2m` command (DESIGN.md §4): run, validate, list, map, tables, merge, check, plan.
+// The `m2m` command (DESIGN.md §4): run, validate, list, map, tables, merge, check, plan, scen.
 // Exit codes: 0 success; 1 a run failed (the others still finish and are written); 2 bad input.
 #include <unistd.h>
 
@@ -18,6 +18,7 @@
 #include "regression_check.hpp"
 #include "results.hpp"
 #include "runner.hpp"
+#include "scen_command.hpp"
 #include "tables.hpp"
 #include "util/input_error.hpp"
 
@@ -169,6 +170,21 @@ int main(int argc, char** argv) {
   plan->add_option("--planner", planner, "registered planner");
   plan->add_option("-t", seconds, "time limit in seconds")->check(CLI::Range(0.0, 1e6));
   plan->add_option("-o", out, "write the paths (mapf-visualizer format)");
+  std::string planner_params;
+  plan->add_option("-p,--planner-params", planner_params,
+                   "planner parameters as YAML, e.g. '{low_level: astar}'");
+
+  auto* scen_cmd = app.add_subcommand(
+      "scen", "write random one-shot instances (home cells to endpoints) as MovingAI .scen files");
+  int scen_robots = 0, scen_count = 1;
+  std::uint64_t scen_seed = 1;
+  scen_cmd->add_option("map", map_spec, "map spec or file")->required();
+  scen_cmd->add_option("-n", scen_robots, "robots per instance")
+      ->required()
+      ->check(CLI::Range(1, 100000));
+  scen_cmd->add_option("-k", scen_count, "number of instances")->check(CLI::Range(1, 100000));
+  scen_cmd->add_option("--seed", scen_seed, "seed of instance 1 (instance i: derived stream i)");
+  scen_cmd->add_option("-o", out, "output directory")->required();
 
   try {
     app.parse(argc, argv);
@@ -195,7 +211,8 @@ int main(int argc, char** argv) {
     if (*tables) return cmd_tables(results_path, format);
     if (*merge) return cmd_merge(inputs, out);
     if (*check) return cmd_check(results_path, baseline, tolerance);
-    if (*plan) return run_plan_command(map_spec, scen, k, planner, seconds, out);
+    if (*plan) return run_plan_command(map_spec, scen, k, planner, seconds, out, planner_params);
+    if (*scen_cmd) return run_scen_command(map_spec, scen_robots, scen_count, scen_seed, out);
   } catch (const InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -10,11 +10,13 @@
 #include "mapf/plan_validation.hpp"
 #include "mapf/planner.hpp"
 #include "mapf/scen.hpp"
+#include "util/input_error.hpp"
 
 namespace m2m {
 
 int run_plan_command(const std::string& map, const std::string& scen, int k,
-                     const std::string& planner, double seconds, const std::string& out_path) {
+                     const std::string& planner, double seconds, const std::string& out_path,
+                     const std::string& planner_params) {
   const LoadedMap loaded = load_map_spec(map);
   const Grid& grid = loaded.grid;
   for (const auto& w : loaded.warnings) std::cerr << "warning: " << w << '\n';
@@ -22,7 +24,16 @@ int run_plan_command(const std::string& map, const std::string& scen, int k,
 
   PlannerRegistry registry("planner");
   register_builtin_planners(registry);
-  const auto solver = registry.make(planner, YAML::Node(), "command line", "--planner");
+  YAML::Node params;
+  if (!planner_params.empty()) {
+    try {
+      params = YAML::Load(planner_params);
+    } catch (const YAML::Exception& e) {
+      throw InputError("--planner-params: expected a YAML mapping, got '" + planner_params + "' (" +
+                       e.msg + ")");
+    }
+  }
+  const auto solver = registry.make(planner, params, "command line", "--planner-params");
   Budget budget = solver->budget();
   if (seconds > 0) budget.time_limit_s = seconds;
 

@@ -9,6 +9,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "grid/layouts.hpp"
+#include "grid/map_io.hpp"
+#include "mapf/scen.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -92,4 +95,51 @@ TEST_CASE("pbs low_level and m2m plan's scenario size are checked", "[cli][sipp]
   CHECK_THAT(plan.err, Contains("small.scen:2") && Contains("4x3"));
   fs::remove(cfg);
   fs::remove(scen);
+}
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("m2m scen writes home-to-endpoint instances and the map", "[cli][sipp]") {
+  const fs::path dir = fs::temp_directory_path() / ("m2m_scen_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  REQUIRE(run_cli("scen restricted -n 30 -k 2 --seed 7 -o '" + dir.string() + "'").code == 0);
+  const m2m::Grid grid = m2m::load_map_spec("restricted").grid;
+  // The map as a MovingAI file: same size and passability, every passable cell '.'.
+  const m2m::LoadedMap written = m2m::load_map_file((dir / "restricted-27x50.map").string());
+  REQUIRE(written.grid.size() == grid.size());
+  for (m2m::Cell c = 0; c < grid.size(); ++c) CHECK(written.grid.passable(c) == grid.passable(c));
+  CHECK(slurp(dir / "restricted-27x50.map").rfind("type octile\nheight 27\nwidth 50\nmap\n", 0) ==
+        0);
+  for (const char* name : {"restricted-27x50-30-1.scen", "restricted-27x50-30-2.scen"}) {
+    // load_scen_file checks that starts and goals are distinct and passable.
+    const m2m::Scenario sc = m2m::load_scen_file((dir / name).string(), grid, 0);
+    REQUIRE(sc.starts.size() == 30);
+    CHECK(sc.map_name == "restricted-27x50.map");
+    for (std::size_t i = 0; i < sc.starts.size(); ++i) {
+      CHECK(grid.cells[static_cast<std::size_t>(sc.starts[i])] == m2m::CellKind::Home);
+      const m2m::CellKind g = grid.cells[static_cast<std::size_t>(sc.goals[i])];
+      CHECK((g == m2m::CellKind::Storage || g == m2m::CellKind::Station));
+    }
+  }
+  // Instance i depends on the seed and i only.
+  const fs::path again = dir / "again";
+  REQUIRE(run_cli("scen restricted -n 30 -k 1 --seed 7 -o '" + again.string() + "'").code == 0);
+  CHECK(slurp(again / "restricted-27x50-30-1.scen") == slurp(dir / "restricted-27x50-30-1.scen"));
+  CHECK(slurp(dir / "restricted-27x50-30-1.scen") != slurp(dir / "restricted-27x50-30-2.scen"));
+  // More robots than home cells.
+  const Outcome many = run_cli("scen restricted -n 40 -k 1 -o '" + dir.string() + "'");
+  CHECK(many.code == 0);
+  const Outcome too_many = run_cli("scen restricted -n 94 -k 1 -o '" + dir.string() + "'");
+  CHECK(too_many.code == 2);
+  CHECK_THAT(too_many.err, Contains("asked for 94 robots") && Contains("93 home cells"));
+  fs::remove_all(dir);
 }

@@ -390,7 +390,8 @@ LoadedMap load_map_file(const std::string& path, const MapOptions& options) {
   if (!fs::exists(st)) throw_input_error(path, 0, "map file not found");
   if (fs::is_directory(st)) throw_input_error(path, 0, "is a directory, expected a map file");
   // A device or pipe (/dev/zero) could be read forever: only regular files are maps.
-  if (!fs::is_regular_file(st)) throw_input_error(path, 0, "is not a regular file, expected a map file");
+  if (!fs::is_regular_file(st))
+    throw_input_error(path, 0, "is not a regular file, expected a map file");
   const std::uintmax_t bytes = fs::file_size(path, ec);
   if (!ec && bytes > kMaxFileBytes)
     throw_input_error(path, 0,
@@ -428,6 +429,16 @@ Cell first_unreachable_endpoint(const Grid& grid) {
   for (Cell c = 0; c < grid.size(); ++c)
     if (grid.is_endpoint(c) && !seen[static_cast<std::size_t>(c)]) return c;
   return kNoCell;
+}
+
+void write_movingai_map(std::ostream& out, const Grid& grid) {
+  out << "type octile\nheight " << grid.height << "\nwidth " << grid.width << "\nmap\n";
+  for (int r = 0; r < grid.height; ++r) {
+    std::string row(static_cast<std::size_t>(grid.width), '.');
+    for (int c = 0; c < grid.width; ++c)
+      if (!grid.passable(grid.at(r, c))) row[static_cast<std::size_t>(c)] = '@';
+    out << row << '\n';
+  }
 }
 
 }  // namespace m2m

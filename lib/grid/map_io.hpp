@@ -13,6 +13,7 @@
 // authors' files have none) are accepted; blank lines between the header and the grid and after
 // the grid are skipped. Every error is an InputError "FILE:LINE: what was expected"; columns in
 // messages are 1-based text columns, while "row R, col C" are 0-based grid coordinates.
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,11 @@ struct LoadedMap {
   Grid grid;
   std::vector<std::string> warnings;  // e.g. stale header counts
 };
+
+// Writes the grid as a MovingAI `.map` (`type octile`, height, width, `map`, rows) with every
+// passable cell as `.` and every obstacle as `@`, the form other MAPF solvers read (issue 11);
+// the warehouse roles are not kept.
+void write_movingai_map(std::ostream& out, const Grid& grid);
 
 // Reads and parses a map file; `grid.name` is the file's base name. Validates unless
 // options.validate is false.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -21,6 +22,9 @@ struct Node {
   std::vector<Path> paths;
   std::vector<std::uint64_t> higher;
   long long cost = 0;
+  // Every conflicting pair (robots of no priority relation), in the order found: the root's by
+  // pair, then each replanned robot's appended.
+  std::vector<std::pair<int, int>> conflicts;
 };
 
 Cell at_time(const Path& p, int t) {
@@ -36,6 +40,7 @@ class PbsSearch {
         words_((n_ + 63) / 64),
         window_(options.window > 0 ? options.window : SpaceTimeAStar::kNoWindow),
         low_level_(options.low_level),
+        latest_(options.conflict_choice == PbsConflictChoice::kLatest),
         astar_(*problem.grid, *problem.dist),
         sipp_(*problem.grid, *problem.dist),
         hard_(problem.grid->size()),
@@ -52,6 +57,12 @@ class PbsSearch {
     root->higher.assign(static_cast<std::size_t>(n_ * words_), 0);
     bool ok = true;
     for (int i = 0; i < n_ && ok; ++i) ok = replan(*root, i, /*root=*/true);
+    if (ok && latest_)
+      for (int a = 0; a < n_; ++a)
+        for (int b = a + 1; b < n_; ++b)
+          if (paths_conflict(root->paths[static_cast<std::size_t>(a)],
+                             root->paths[static_cast<std::size_t>(b)]))
+            root->conflicts.emplace_back(a, b);
     std::vector<std::unique_ptr<Node>> stack;
     if (ok) stack.push_back(std::move(root));
     while (!stack.empty() && !tracker_.exhausted()) {
@@ -59,7 +70,8 @@ class PbsSearch {
       stack.pop_back();
       tracker_.spend();
       ++result_.nodes;
-      const auto conflict = first_conflict(*node);
+      const auto conflict =
+          latest_ && !node->conflicts.empty() ? node->conflicts.back() : first_conflict(*node);
       if (!conflict) {
         result_.success = true;
         result_.paths = std::move(node->paths);
@@ -69,7 +81,8 @@ class PbsSearch {
       for (const auto& [hi, lo] : {*conflict, std::pair{conflict->second, conflict->first}}) {
         auto child = std::make_unique<Node>(*node);
         add_priority(*child, hi, lo);
-        if (update_plan(*child, lo)) children.push_back(std::move(child));
+        if (latest_ ? update_plan_latest(*child, hi, lo) : update_plan(*child, lo))
+          children.push_back(std::move(child));
       }
       // Depth first, the cheaper child on top of the stack.
       std::stable_sort(children.begin(), children.end(),
@@ -124,6 +137,42 @@ class PbsSearch {
         if (!collides) continue;
       }
       if (!replan(node, x, /*root=*/false)) return false;
+    }
+    return true;
+  }
+
+  // As in the public PBS: replans `lo` and the robots below `lo` that conflict with `hi` or a robot
+  // above it, then, in topological order, every robot below a replanned one that now conflicts
+  // with it, keeping node.conflicts up to date.
+  bool update_plan_latest(Node& node, int hi, int lo) {
+    std::vector<std::pair<int, int>> queue;  // (rank, robot), a min-heap on rank
+    std::vector<char> queued(static_cast<std::size_t>(n_), 0);
+    auto enqueue = [&](int x) {
+      if (queued[static_cast<std::size_t>(x)]) return;
+      queued[static_cast<std::size_t>(x)] = 1;
+      queue.emplace_back(rank(node, x), x);
+      std::push_heap(queue.begin(), queue.end(), std::greater<>());
+    };
+    enqueue(lo);
+    for (const auto& [a, b] : node.conflicts) {
+      if (a == lo || b == lo) continue;
+      if (is_higher(node, lo, a) && (b == hi || is_higher(node, b, hi))) enqueue(a);
+      if (is_higher(node, lo, b) && (a == hi || is_higher(node, a, hi))) enqueue(b);
+    }
+    while (!queue.empty()) {
+      std::pop_heap(queue.begin(), queue.end(), std::greater<>());
+      const int x = queue.back().second;
+      queue.pop_back();
+      queued[static_cast<std::size_t>(x)] = 0;
+      if (!replan(node, x, /*root=*/false)) return false;
+      std::erase_if(node.conflicts, [x](const auto& c) { return c.first == x || c.second == x; });
+      const Path& px = node.paths[static_cast<std::size_t>(x)];
+      for (int y = 0; y < n_; ++y) {
+        if (y == x || queued[static_cast<std::size_t>(y)] || is_higher(node, y, x)) continue;
+        if (!paths_conflict(px, node.paths[static_cast<std::size_t>(y)])) continue;
+        node.conflicts.emplace_back(x, y);
+        if (is_higher(node, x, y)) enqueue(y);
+      }
     }
     return true;
   }
@@ -206,6 +255,7 @@ class PbsSearch {
   Budget budget_;
   int n_, words_, window_;
   PbsLowLevel low_level_;
+  bool latest_;
   SpaceTimeAStar astar_;
   Sipp sipp_;
   ReservationTable hard_, soft_;

@@ -23,9 +23,14 @@ namespace m2m {
 // (space_time_astar.hpp). Both return shortest paths under the same constraints.
 enum class PbsLowLevel { kSipp, kAStar };
 
+// Which conflict a node branches on: the earliest in time, or the last one found (a conflict of
+// the robot replanned last, as the public PBS does).
+enum class PbsConflictChoice { kLatest, kEarliest };
+
 struct PbsOptions {
   int window = 0;  // 0: full paths
   PbsLowLevel low_level = PbsLowLevel::kSipp;
+  PbsConflictChoice conflict_choice = PbsConflictChoice::kLatest;
 };
 
 PlanResult solve_pbs(const PlanningProblem& problem, const Budget& budget,

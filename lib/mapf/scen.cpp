@@ -7,6 +7,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "grid/distance_table.hpp"
 #include "mapf/plan_validation.hpp"
 #include "util/input_error.hpp"
 #include "util/str_cat.hpp"
@@ -144,6 +145,42 @@ Scenario load_scen_file(const std::string& path, const Grid& grid, int k) {
   std::ostringstream text;
   text << in.rdbuf();
   return parse_scen_text(text.str(), path, grid, k);
+}
+
+void write_scen(std::ostream& out, const Grid& grid, const std::string& map_name,
+                const std::vector<Cell>& starts, const std::vector<Cell>& goals) {
+  const DistanceTable dist(grid);
+  out << "version 1\n";
+  for (std::size_t i = 0; i < starts.size(); ++i)
+    out << "0\t" << map_name << '\t' << grid.width << '\t' << grid.height << '\t'
+        << grid.col(starts[i]) << '\t' << grid.row(starts[i]) << '\t' << grid.col(goals[i]) << '\t'
+        << grid.row(goals[i]) << '\t' << dist(starts[i], goals[i]) << '\n';
+}
+
+PlanningProblem random_home_to_endpoint(const Grid& grid, int n, Rng& rng,
+                                        const std::string& source) {
+  std::vector<Cell> homes = grid.homes, ends = grid.storage;
+  ends.insert(ends.end(), grid.stations.begin(), grid.stations.end());
+  std::sort(ends.begin(), ends.end());
+  if (static_cast<int>(homes.size()) < n || static_cast<int>(ends.size()) < n)
+    throw_input_error(source, 0,
+                      cat("asked for ", std::to_string(n), " robots but the map has ",
+                          std::to_string(homes.size()), " home cells and ",
+                          std::to_string(ends.size()), " endpoint cells"));
+  // A partial Fisher-Yates shuffle: the first n cells of each pool, distinct by construction.
+  auto draw = [&](std::vector<Cell>& pool) {
+    for (int i = 0; i < n; ++i) {
+      const auto j =
+          static_cast<std::size_t>(uniform_int(rng, i, static_cast<std::int64_t>(pool.size()) - 1));
+      std::swap(pool[static_cast<std::size_t>(i)], pool[j]);
+    }
+    return std::vector<Cell>(pool.begin(), pool.begin() + n);
+  };
+  PlanningProblem p;
+  p.grid = &grid;
+  p.starts = draw(homes);
+  p.goals = draw(ends);
+  return p;
 }
 
 void write_visualizer_log(std::ostream& out, const Grid& grid, const std::vector<Cell>& starts,

@@ -9,6 +9,7 @@
 
 #include "grid/grid.hpp"
 #include "mapf/planner.hpp"
+#include "util/rng.hpp"
 
 namespace m2m {
 
@@ -25,6 +26,17 @@ struct Scenario {
 Scenario parse_scen_text(const std::string& text, const std::string& source, const Grid& grid,
                          int k);
 Scenario load_scen_file(const std::string& path, const Grid& grid, int k);
+
+// Writes `version 1` and one row per robot, bucket 0, `map_name` in the map column, optlen the
+// exact 4-connected distance (parse_scen_text reads it back).
+void write_scen(std::ostream& out, const Grid& grid, const std::string& map_name,
+                const std::vector<Cell>& starts, const std::vector<Cell>& goals);
+
+// Robots from `n` distinct random home cells ('r') to `n` distinct random endpoint cells ('e' or
+// 's'): the one-shot instances of issue 11. InputError naming `source` when the grid has fewer
+// than n of either.
+PlanningProblem random_home_to_endpoint(const Grid& grid, int n, Rng& rng,
+                                        const std::string& source);
 
 struct VisualizerLog {
   std::string map_file;  // as written in `map_file=`
