@@ -81,6 +81,17 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/experiments/results.cpp
 add_library(m2m_experiments STATIC ${M2M_EXPERIMENT_SOURCES})
 target_include_directories(m2m_experiments PUBLIC ${CMAKE_SOURCE_DIR}/experiments)
 target_link_libraries(m2m_experiments PUBLIC m2m)
+# The browser viewer of `m2m replay` (experiments/viewer/) is compiled into the command: CMake reads
+# its files into a generated header, so the page needs no build step and no files at run time.
+set(M2M_VIEWER_DIR ${CMAKE_SOURCE_DIR}/experiments/viewer)
+file(READ ${M2M_VIEWER_DIR}/viewer.html M2M_VIEWER_HTML)
+file(READ ${M2M_VIEWER_DIR}/viewer.css M2M_VIEWER_CSS)
+file(READ ${M2M_VIEWER_DIR}/viewer.js M2M_VIEWER_JS)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${M2M_VIEWER_DIR}/viewer.html
+             ${M2M_VIEWER_DIR}/viewer.css ${M2M_VIEWER_DIR}/viewer.js)
+configure_file(${M2M_VIEWER_DIR}/viewer_assets.hpp.in ${CMAKE_BINARY_DIR}/generated/viewer_assets.hpp
+               @ONLY)
+target_include_directories(m2m_experiments PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_executable(m2m_cli ${CMAKE_SOURCE_DIR}/experiments/main.cpp)
 set_target_properties(m2m_cli PROPERTIES OUTPUT_NAME m2m)
 target_link_libraries(m2m_cli PRIVATE m2m_experiments CLI11::CLI11)

@@ -226,6 +226,8 @@ ExperimentConfig parse_config(const std::string& yaml_text, const std::string& f
   r.read("pick_ticks", c.pick_ticks, 0, 10'000);
   r.read("place_ticks", c.place_ticks, 0, 10'000);
   r.read("deadlock_breaking", c.deadlock_breaking);
+  // Echoed only when given, so that results files without it stay as they were.
+  if (r.has("record")) r.read("record", c.record, {});
   read_seeds(r, c);
   read_sweep(r, c, allocators);
   read_tasks(r, c);

@@ -34,6 +34,7 @@ struct ExperimentConfig {
   int pick_ticks = 0, place_ticks = 0;
   int window_ticks = 600;
   bool deadlock_breaking = true;  // SimParams::deadlock_breaking
+  std::string record;             // a directory for one replay file per run ("" = none)
   // Optional reference numbers from the paper: paper[map][density][method] = throughput/min.
   nlohmann::json paper = nlohmann::json::object();
   nlohmann::json resolved;  // the config with every default filled in, echoed into results

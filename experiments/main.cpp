@@ -1,4 +1,4 @@
-// The `m2m` command (DESIGN.md §4): run, validate, list, map, tables, merge, check, plan.
+// The `m2m` command (DESIGN.md §4): run, validate, list, map, tables, merge, check, plan, replay.
 // Exit codes: 0 success; 1 a run failed (the others still finish and are written); 2 bad input.
 #include <unistd.h>
 
@@ -16,6 +16,7 @@
 #include "mapf/planner.hpp"
 #include "plan_command.hpp"
 #include "regression_check.hpp"
+#include "replay_command.hpp"
 #include "results.hpp"
 #include "runner.hpp"
 #include "tables.hpp"
@@ -68,7 +69,8 @@ int cmd_map(const std::string& spec, const std::string& size, bool grid_only) {
 
 int cmd_run(const Registries& reg, const std::string& path, RunnerOptions options,
             const std::string& shard) {
-  const ExperimentConfig c = load_config(path, reg.allocators, reg.planners);
+  ExperimentConfig c = load_config(path, reg.allocators, reg.planners);
+  if (!options.record.empty()) c.record = options.record;
   if (!shard.empty()) {
     int k = 0, n = 0;
     char tail = 0;
@@ -135,6 +137,7 @@ int main(int argc, char** argv) {
   run->add_option("--shard", shard, "run every N-th run starting at K (1-based), e.g. 2/4");
   run->add_flag("--resume", ropt.resume, "skip the runs the results file already holds");
   run->add_flag("--quiet", quiet, "no progress on stderr");
+  run->add_option("--record", ropt.record, "write one replay file per run into this directory");
 
   auto* validate = app.add_subcommand("validate", "parse and check a config; print the run list");
   validate->add_option("config", config, "experiment config (YAML)")->required();
@@ -169,6 +172,16 @@ int main(int argc, char** argv) {
   plan->add_option("--planner", planner, "registered planner");
   plan->add_option("-t", seconds, "time limit in seconds")->check(CLI::Range(0.0, 1e6));
   plan->add_option("-o", out, "write the paths (mapf-visualizer format)");
+  std::string replay_file;
+  plan->add_option("--replay", replay_file, "write the plan as a replay (for m2m replay)");
+
+  std::int64_t at = -1;
+  auto* replay = app.add_subcommand("replay", "a self-contained HTML page that plays a replay");
+  replay->add_option("replay", results_path, "replay file (m2m run --record, m2m plan --replay)")
+      ->required();
+  replay->add_option("-o,--output", out, "the page to write (open PAGE.html#t=TICK)");
+  replay->add_option("--at", at, "print the state at this tick as JSON")
+      ->check(CLI::NonNegativeNumber);
 
   try {
     app.parse(argc, argv);
@@ -195,7 +208,8 @@ int main(int argc, char** argv) {
     if (*tables) return cmd_tables(results_path, format);
     if (*merge) return cmd_merge(inputs, out);
     if (*check) return cmd_check(results_path, baseline, tolerance);
-    if (*plan) return run_plan_command(map_spec, scen, k, planner, seconds, out);
+    if (*plan) return run_plan_command(map_spec, scen, k, planner, seconds, out, replay_file);
+    if (*replay) return run_replay_command(results_path, out, at);
   } catch (const InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

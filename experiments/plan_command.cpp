@@ -10,11 +10,14 @@
 #include "mapf/plan_validation.hpp"
 #include "mapf/planner.hpp"
 #include "mapf/scen.hpp"
+#include "replay/plan_replay.hpp"
+#include "replay/replay_format.hpp"
 
 namespace m2m {
 
 int run_plan_command(const std::string& map, const std::string& scen, int k,
-                     const std::string& planner, double seconds, const std::string& out_path) {
+                     const std::string& planner, double seconds, const std::string& out_path,
+                     const std::string& replay_path) {
   const LoadedMap loaded = load_map_spec(map);
   const Grid& grid = loaded.grid;
   for (const auto& w : loaded.warnings) std::cerr << "warning: " << w << '\n';
@@ -57,6 +60,13 @@ int run_plan_command(const std::string& map, const std::string& scen, int k,
     info.solved = solved;
     info.comp_time_ms = ms;
     save_visualizer_log(out_path, grid, problem.starts, problem.goals, result.paths, info);
+  }
+  if (!replay_path.empty()) {
+    const std::vector<Path> none;
+    const nlohmann::json meta = {
+        {"map", map}, {"scen", scen}, {"planner", planner}, {"solved", solved}, {"runtime_ms", ms}};
+    write_replay_file(replay_path, one_shot_replay(grid, problem.starts, problem.goals,
+                                                   solved ? result.paths : none, meta));
   }
   return solved ? 0 : 1;
 }

@@ -1,15 +1,23 @@
 #include "runner.hpp"
 
+#include <unistd.h>
+
 #include <atomic>
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "grid/layouts.hpp"
+#include "replay/run_recorder.hpp"
 #include "results.hpp"
 #include "sim/simulation.hpp"
 #include "util/budget.hpp"
@@ -38,7 +46,8 @@ std::string format_seconds(double s) {
 // that decide a run's outcome (everything but the sweep's extent, its name, output and the
 // paper's reference numbers; a method's parameters only where both have the method), or "".
 std::string differing_setting(const nlohmann::json& previous, const nlohmann::json& current) {
-  static const std::set<std::string> extent{"name", "output", "paper", "seeds", "sweep", "methods"};
+  static const std::set<std::string> extent{"name",  "output",  "paper", "seeds",
+                                            "sweep", "methods", "record"};
   for (const auto& [key, value] : current.items()) {
     if (extent.count(key)) continue;
     if (!previous.contains(key) || previous[key] != value) return key;
@@ -52,7 +61,40 @@ std::string differing_setting(const nlohmann::json& previous, const nlohmann::js
   return "";
 }
 
+nlohmann::json replay_meta(const RunSpec& spec, const ExperimentConfig& config) {
+  return {{"kind", "lifelong"},    {"map", spec.map},       {"density", spec.density},
+          {"agents", spec.agents}, {"method", spec.method}, {"planner", config.planner},
+          {"seed", spec.seed},     {"ticks", config.ticks}};
+}
+
 }  // namespace
+
+std::string replay_path(const std::string& dir, const RunSpec& spec, const std::string& planner) {
+  // A map given as a path is named by its file name; characters a file name should not hold go.
+  std::string map = std::filesystem::path(spec.map).stem().string();
+  for (char& c : map)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '-';
+  std::ostringstream name;
+  name << map << "_rho" << spec.density << "_M" << spec.agents << "_" << spec.method << "_"
+       << planner << "_seed" << spec.seed << ".m2mr";
+  return (std::filesystem::path(dir) / name.str()).string();
+}
+
+void check_record_dir(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const fs::path probe = fs::path(dir) / (".m2m_write_probe." + std::to_string(::getpid()));
+  bool ok = !ec && fs::is_directory(dir, ec);
+  if (ok) {
+    std::ofstream out(probe);
+    ok = static_cast<bool>(out << "probe") && static_cast<bool>(out.flush());
+  }
+  fs::remove(probe, ec);
+  if (!ok)
+    throw InputError("record directory '" + dir +
+                     "': cannot create it or write into it (expected a writable directory)");
+}
 
 void request_stop() { g_stop = true; }
 
@@ -86,12 +128,24 @@ nlohmann::json run_one(const RunSpec& spec, const ExperimentConfig& config,
         allocators.make(spec.method, method_params, config.file, "methods." + spec.method);
     auto planner = planners.make(config.planner, config.planner_params, config.file, "planner");
     Simulation sim(warehouse, *allocator, *planner, params);
+    std::optional<RunRecorder> recorder;
+    if (!config.record.empty()) {
+      recorder.emplace(sim, replay_meta(spec, config), config.window_ticks);
+      sim.set_observer(&*recorder);
+    }
+    // A failed run's replay ends at the failing tick: that is where one wants to look.
+    const auto save_replay = [&] {
+      if (recorder)
+        write_replay_file(replay_path(config.record, spec, config.planner), recorder->finish());
+    };
     try {
       metrics = sim.run();
     } catch (const std::exception& e) {
       metrics = sim.metrics();
+      save_replay();
       return run_entry(spec, config.planner, metrics, e.what());
     }
+    save_replay();
   } catch (const std::exception& e) {
     return run_entry(spec, config.planner, metrics, e.what());
   }
@@ -129,6 +183,8 @@ SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& opti
   for (const RunSpec& r : runs)
     if (!done_keys.count(r.key())) todo.push_back(r);
   outcome.runs_skipped = outcome.runs_total - static_cast<int>(todo.size());
+
+  if (!config.record.empty()) check_record_dir(config.record);
 
   // One Warehouse per map, built before the workers start and shared read-only.
   std::map<std::string, std::unique_ptr<Warehouse>> warehouses;

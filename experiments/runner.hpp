@@ -24,6 +24,7 @@ struct RunnerOptions {
   bool resume = false;
   bool progress = false;  // progress and ETA on stderr
   bool summaries = true;  // one summary line per finished run on stdout
+  std::string record;     // `--record DIR`: overrides the config's `record`
 };
 
 struct SweepOutcome {
@@ -41,6 +42,12 @@ SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& opti
 
 // The runs of shard k of n (1-based k).
 std::vector<RunSpec> shard_runs(const std::vector<RunSpec>& runs, int k, int n);
+
+// The replay file of a run in `dir` (config key `record`, `m2m run --record DIR`), named after the
+// run: MAP_rhoDENSITY_MAGENTS_METHOD_PLANNER_seedSEED.m2mr.
+std::string replay_path(const std::string& dir, const RunSpec& spec, const std::string& planner);
+// Creates `dir` if needed and checks that a file can be written into it; InputError otherwise.
+void check_record_dir(const std::string& dir);
 
 // Requests a clean stop (e.g. from a SIGINT handler): runs in progress finish and are written,
 // no new run starts.

@@ -88,6 +88,7 @@ void Simulation::step() {
   serve();
   ++tick_;
   metrics_.ticks = tick_;
+  if (observer_) observer_->after_tick(*this);
 }
 
 void Simulation::release() {

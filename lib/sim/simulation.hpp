@@ -18,6 +18,7 @@
 #include "alloc/allocator.hpp"
 #include "mapf/planner.hpp"
 #include "sim/metrics.hpp"
+#include "sim/tick_observer.hpp"
 #include "sim/warehouse.hpp"
 #include "warehouse/inventory.hpp"
 #include "warehouse/sku_index.hpp"
@@ -79,6 +80,8 @@ class Simulation {
   const std::vector<RobotState>& robots() const { return robots_; }
   const std::map<int, TaskRecord>& open_tasks() const { return tasks_; }
   const RunMetrics& metrics() const { return metrics_; }
+  // Called after every step (sim/tick_observer.hpp); nullptr (the default) for none. Not owned.
+  void set_observer(TickObserver* observer) { observer_ = observer; }
 
  private:
   void release();
@@ -117,6 +120,7 @@ class Simulation {
   std::int64_t valid_until_ = std::numeric_limits<std::int64_t>::max();
 
   RunMetrics metrics_;
+  TickObserver* observer_ = nullptr;
 };
 
 }  // namespace m2m
