@@ -75,3 +75,54 @@ TEST_CASE("validate and list succeed on good input", "[cli]") {
   CHECK(run_cli("list").code == 0);
   CHECK(run_cli("map restricted --grid").code == 0);
 }
+
+TEST_CASE("Replays: bad files and an unwritable --record exit with code 2", "[cli][replay]") {
+  const fs::path dir = fs::temp_directory_path() / ("m2m_cli_replay_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path cfg =
+      write_temp("rec.yaml", "ticks: 30\nsweep: {method: [nearest], agents: [3]}\n");
+  const fs::path out = dir / "r.json";
+  REQUIRE(run_cli("run '" + cfg.string() + "' -o '" + out.string() + "' --record '" +
+                  (dir / "rec").string() + "'")
+              .code == 0);
+  const fs::path rec = dir / "rec" / "restricted_rho0.3_M3_nearest_pbs_seed1.m2mr";
+  REQUIRE(fs::exists(rec));
+  const fs::path page = dir / "page.html";
+  CHECK(run_cli("replay '" + rec.string() + "' -o '" + page.string() + "'").code == 0);
+  CHECK(fs::file_size(page) > fs::file_size(rec));
+  CHECK(run_cli("replay '" + rec.string() + "' --at 30").code == 0);
+  const Outcome past = run_cli("replay '" + rec.string() + "' --at 31");
+  CHECK(past.code == 2);
+  CHECK_THAT(past.err, Contains("holds ticks 0 to 30"));
+
+  std::ifstream in(rec, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  const std::string bytes = s.str();
+  const fs::path cut = write_temp("cut.m2mr", bytes.substr(0, bytes.size() - 20));
+  const Outcome truncated = run_cli("replay '" + cut.string() + "' -o '" + page.string() + "'");
+  CHECK(truncated.code == 2);
+  CHECK_THAT(truncated.err, Contains("cut.m2mr: byte ") && Contains("(tick "));
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] = static_cast<char>(flipped[bytes.size() / 2] ^ 0x21);
+  const fs::path bad = write_temp("bad.m2mr", flipped);
+  const Outcome corrupted = run_cli("replay '" + bad.string() + "' -o '" + page.string() + "'");
+  CHECK(corrupted.code == 2);
+  CHECK_THAT(corrupted.err, Contains("bad.m2mr: byte "));
+  std::string newer = bytes;
+  newer[8] = 2;
+  const fs::path future = write_temp("future.m2mr", newer);
+  const Outcome version = run_cli("replay '" + future.string() + "' -o '" + page.string() + "'");
+  CHECK(version.code == 2);
+  CHECK_THAT(version.err, Contains("version 2") && Contains("(version 1)"));
+
+  // An unwritable directory is refused before any run starts: no results file appears.
+  const fs::path never = dir / "never.json";
+  const Outcome unwritable =
+      run_cli("run '" + cfg.string() + "' -o '" + never.string() + "' --record /proc/m2m_replays");
+  CHECK(unwritable.code == 2);
+  CHECK_THAT(unwritable.err, Contains("/proc/m2m_replays"));
+  CHECK_FALSE(fs::exists(never));
+  for (const fs::path& p : {cfg, cut, bad, future}) fs::remove(p);
+  fs::remove_all(dir);
+}

@@ -172,8 +172,7 @@ ReplayInfo read_header(Reader& in, const std::string& name) {
   info.skus = static_cast<int>(in.ranged("the SKU count", 0, static_cast<std::int64_t>(kMaxSkus)));
   info.keyframe_interval = static_cast<int>(in.ranged("the keyframe interval", 1, 1'000'000));
   info.window_ticks = static_cast<int>(in.ranged("the window", 1, 100'000'000));
-  const auto meta_len = static_cast<std::size_t>(
-      in.ranged("the description's length", 0, static_cast<std::int64_t>(in.size() - in.pos())));
+  const auto meta_len = static_cast<std::size_t>(in.ranged("the description's length", 0, 1 << 24));
   const std::size_t meta_pos = in.pos();
   info.meta = nlohmann::json::parse(in.take(meta_len, "the description"), nullptr, false);
   if (info.meta.is_discarded() || !info.meta.is_object())

@@ -76,10 +76,14 @@ void RunRecorder::after_tick(const Simulation& sim) {
     if (t.picked && (!before || !before->picked))
       ev.push_back({T::Pick, t.robot, id, t.start, kNoCell, t.task.sku, 0});
   }
-  for (const auto& [id, t] : tasks_)
-    if (!tasks.count(id))
-      ev.push_back({T::Drop, t.robot, id, robots[static_cast<std::size_t>(t.robot)].cell, kNoCell,
-                    t.task.sku, type_code(t.task.type)});
+  for (const auto& [id, t] : tasks_) {
+    if (tasks.count(id)) continue;
+    // Picked and completed since the previous tick: the pick is written too, so that a reader
+    // that rebuilds the inventory from the events takes the item off its start cell.
+    if (!t.picked) ev.push_back({T::Pick, t.robot, id, t.start, kNoCell, t.task.sku, 0});
+    ev.push_back({T::Drop, t.robot, id, robots[static_cast<std::size_t>(t.robot)].cell, kNoCell,
+                  t.task.sku, type_code(t.task.type)});
+  }
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const RobotState& r = robots[i];
     const int task = r.sequence.empty() ? kNoTask : r.sequence.front();
