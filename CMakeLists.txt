@@ -115,6 +115,11 @@ catch_discover_tests(m2m_tests)
 add_test(NAME slurm_sweep
          COMMAND ${CMAKE_SOURCE_DIR}/scripts/slurm/test_slurm.sh $<TARGET_FILE:m2m_cli>)
 set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 360 LABELS slurm)
+# Issue 13: the replay page in headless Chromium (a screenshot's pixels against the replay, no
+# script errors); it exits 77 (skipped) when chromium cannot be installed or run.
+add_test(NAME viewer_browser
+         COMMAND ${CMAKE_SOURCE_DIR}/scripts/viewer/test_viewer.sh $<TARGET_FILE:m2m_cli>)
+set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS browser)
 
 if(M2M_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -17,6 +17,9 @@ packages=(
 # The Slurm integration test (ctest slurm_sweep, scripts/slurm/test_slurm.sh) runs a private
 # single-node cluster; where these cannot be installed, that one test is skipped, not failed.
 optional=(slurm-wlm munge)
+# The replay viewer's browser test (ctest viewer_browser, scripts/viewer/test_viewer.sh) runs
+# Debian's chromium headless; without it that one test is skipped.
+optional+=(chromium)
 if [[ "${1:-}" == "--plots" ]]; then
   packages+=(python3-matplotlib python3-scipy)
 fi
@@ -38,7 +41,8 @@ if [[ ${#missing[@]} -gt 0 ]]; then
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 if [[ ${#missing_optional[@]} -gt 0 ]]; then
-  echo "setup: installing ${missing_optional[*]} (optional: the Slurm test)" >&2
+  echo "setup: installing ${missing_optional[*]} (optional: the Slurm and browser tests)" >&2
   $SUDO apt-get install -y -qq --no-install-recommends "${missing_optional[@]}" >/dev/null ||
-    echo "setup: could not install ${missing_optional[*]}; the Slurm test will be skipped" >&2
+    echo "setup: could not install ${missing_optional[*]}; the Slurm or browser test will be" \
+      "skipped" >&2
 fi

@@ -257,6 +257,7 @@
   const occupant = new Int32Array(R.height * R.width).fill(-1);
   let tick = 0, playing = false, speed = 10, carry = 0, lastTime = 0;
   let scale = 1, ox = 0, oy = 0, hovered = -1, pinned = -1;
+  const testMode = /[#&]test=1/.test(location.hash);
 
   // The map's roles, one pixel per cell, drawn scaled up without smoothing.
   const background = document.createElement("canvas");
@@ -306,6 +307,9 @@
     if (scale >= 3) scale = Math.floor(scale);
     ox = Math.round((w - R.width * scale) / 2);
     oy = Math.round((h - R.height * scale) / 2);
+    // #test=1: the map at the top, so that a screenshot and a DOM dump agree on where the cells
+    // are although headless Chromium gives them viewports of different heights.
+    if (testMode) oy = ox;
   }
 
   function cellX(c) { return ox + ((c % R.width) + 0.5) * scale; }
