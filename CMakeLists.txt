@@ -81,6 +81,17 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/experiments/results.cpp
 add_library(m2m_experiments STATIC ${M2M_EXPERIMENT_SOURCES})
 target_include_directories(m2m_experiments PUBLIC ${CMAKE_SOURCE_DIR}/experiments)
 target_link_libraries(m2m_experiments PUBLIC m2m)
+# The browser viewer of `m2m replay` (experiments/viewer/) is compiled into the command: CMake reads
+# its files into a generated header, so the page needs no build step and no files at run time.
+set(M2M_VIEWER_DIR ${CMAKE_SOURCE_DIR}/experiments/viewer)
+file(READ ${M2M_VIEWER_DIR}/viewer.html M2M_VIEWER_HTML)
+file(READ ${M2M_VIEWER_DIR}/viewer.css M2M_VIEWER_CSS)
+file(READ ${M2M_VIEWER_DIR}/viewer.js M2M_VIEWER_JS)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${M2M_VIEWER_DIR}/viewer.html
+             ${M2M_VIEWER_DIR}/viewer.css ${M2M_VIEWER_DIR}/viewer.js)
+configure_file(${M2M_VIEWER_DIR}/viewer_assets.hpp.in ${CMAKE_BINARY_DIR}/generated/viewer_assets.hpp
+               @ONLY)
+target_include_directories(m2m_experiments PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_executable(m2m_cli ${CMAKE_SOURCE_DIR}/experiments/main.cpp)
 set_target_properties(m2m_cli PROPERTIES OUTPUT_NAME m2m)
 target_link_libraries(m2m_cli PRIVATE m2m_experiments CLI11::CLI11)
@@ -104,6 +115,11 @@ catch_discover_tests(m2m_tests)
 add_test(NAME slurm_sweep
          COMMAND ${CMAKE_SOURCE_DIR}/scripts/slurm/test_slurm.sh $<TARGET_FILE:m2m_cli>)
 set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 360 LABELS slurm)
+# Issue 13: the replay page in headless Chromium (a screenshot's pixels against the replay, no
+# script errors); it exits 77 (skipped) when chromium cannot be installed or run.
+add_test(NAME viewer_browser
+         COMMAND ${CMAKE_SOURCE_DIR}/scripts/viewer/test_viewer.sh $<TARGET_FILE:m2m_cli>)
+set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS browser)
 
 if(M2M_BUILD_BENCH)
   find_package(benchmark REQUIRED)
