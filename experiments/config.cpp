@@ -91,8 +91,8 @@ void read_sweep(ParamReader& root, ExperimentConfig& c, const AllocatorRegistry&
   if (r.has("method"))
     c.methods = read_list<std::string>(r, "method", [&](const YAML::Node& n, const std::string& p) {
       const auto name = scalar<std::string>(file, n, p, "a method name");
-      if (!allocators.find(name)) {
-        const std::string near = nearest_word(name, allocators.names());
+      if (!allocators.find(method_allocator(name))) {
+        const std::string near = nearest_word(method_allocator(name), allocators.names());
         throw_input_error(file, yaml_line(n),
                           "'" + p + "': unknown method '" + name + "'" +
                               (near.empty() ? "" : " (did you mean '" + near + "'?)"));
@@ -125,8 +125,8 @@ void read_methods(ParamReader& root, ExperimentConfig& c, const AllocatorRegistr
     if (!n.IsMap()) root.fail("methods", "expected a mapping from method name to parameters");
     for (const auto& kv : n) {
       const std::string name = kv.first.Scalar();
-      if (!allocators.find(name)) {
-        const std::string near = nearest_word(name, allocators.names());
+      if (!allocators.find(method_allocator(name))) {
+        const std::string near = nearest_word(method_allocator(name), allocators.names());
         throw_input_error(c.file, yaml_line(kv.first),
                           "'methods." + name + "': unknown method" +
                               (near.empty() ? "" : " (did you mean '" + near + "'?)"));
@@ -136,11 +136,11 @@ void read_methods(ParamReader& root, ExperimentConfig& c, const AllocatorRegistr
   }
   for (const auto& m : c.methods) {
     const YAML::Node p = c.method_params.count(m) ? c.method_params[m] : YAML::Node();
-    echo[m] = allocators.make(m, p, c.file, "methods." + m)->params();
+    echo[m] = allocators.make(method_allocator(m), p, c.file, "methods." + m)->params();
   }
   for (const auto& [name, p] : c.method_params)
     if (!echo.contains(name))
-      echo[name] = allocators.make(name, p, c.file, "methods." + name)->params();
+      echo[name] = allocators.make(method_allocator(name), p, c.file, "methods." + name)->params();
   root.accept("methods", echo);
 }
 
@@ -185,6 +185,10 @@ void check_maps(ExperimentConfig& c) {
 }
 
 }  // namespace
+
+std::string method_allocator(const std::string& method) {
+  return method.substr(0, method.find('@'));
+}
 
 std::string RunSpec::key() const {
   return map + "|" + format_number(density) + "|" + std::to_string(agents) + "|" + method + "|" +

@@ -39,6 +39,11 @@ struct ExperimentConfig {
   nlohmann::json resolved;  // the config with every default filled in, echoed into results
 };
 
+// The allocator a method name runs: "m2m@beta1" is a variant of "m2m" whose parameters are the
+// config's `methods: {m2m@beta1: {...}}` entry, so that one sweep (and one results file) can hold
+// several settings of one allocator, e.g. for an ablation; a name without '@' is its allocator.
+std::string method_allocator(const std::string& method);
+
 // One run of a sweep.
 struct RunSpec {
   int index = 0;  // position in the expanded list (0-based)

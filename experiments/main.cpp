@@ -1,4 +1,4 @@
-// The `m2m` command (DESIGN.md §4): run, validate, list, map, tables, merge, check, plan.
+// The `m2m` command (DESIGN.md §4): run, validate, list, map, tables, merge, check, plan, compare.
 // Exit codes: 0 success; 1 a run failed (the others still finish and are written); 2 bad input.
 #include <unistd.h>
 
@@ -10,6 +10,7 @@
 
 #include "alloc/allocator.hpp"
 #include "builtin_registries.hpp"
+#include "compare_command.hpp"
 #include "config.hpp"
 #include "grid/layouts.hpp"
 #include "grid/map_summary.hpp"
@@ -92,7 +93,15 @@ int cmd_run(const Registries& reg, const std::string& path, RunnerOptions option
 }
 
 int cmd_tables(const std::string& path, const std::string& format) {
-  std::fputs(format_tables(read_results(path), format).c_str(), stdout);
+  nlohmann::json doc = read_results(path);
+  doc["tables"] = aggregate_tables(doc["runs"]);  // files written before a table field existed
+  std::fputs(format_tables(doc, format).c_str(), stdout);
+  return 0;
+}
+
+int cmd_compare(const std::string& path, const std::string& baseline, const std::string& metric) {
+  const auto rows = compare_methods(read_results(path), baseline, metric, path);
+  std::fputs(format_comparison(rows, baseline, metric).c_str(), stdout);
   return 0;
 }
 
@@ -120,6 +129,7 @@ int main(int argc, char** argv) {
 
   std::string config, out, shard, map_spec, size, results_path, baseline, format = "md";
   std::string scen, planner = "pbs";
+  std::string compare_baseline, compare_metric = "throughput_per_min";
   std::vector<std::string> inputs;
   RunnerOptions ropt;
   ropt.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -170,6 +180,13 @@ int main(int argc, char** argv) {
   plan->add_option("-t", seconds, "time limit in seconds")->check(CLI::Range(0.0, 1e6));
   plan->add_option("-o", out, "write the paths (mapf-visualizer format)");
 
+  auto* compare = app.add_subcommand(
+      "compare", "paired differences of every method against a baseline, with 95% CIs and tests");
+  compare->add_option("results", results_path, "results JSON")->required();
+  compare->add_option("--baseline", compare_baseline, "the method to compare against")->required();
+  compare->add_option("--metric", compare_metric,
+                      "run field or dotted path (default throughput_per_min)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -196,6 +213,7 @@ int main(int argc, char** argv) {
     if (*merge) return cmd_merge(inputs, out);
     if (*check) return cmd_check(results_path, baseline, tolerance);
     if (*plan) return run_plan_command(map_spec, scen, k, planner, seconds, out);
+    if (*compare) return cmd_compare(results_path, compare_baseline, compare_metric);
   } catch (const InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -43,6 +43,15 @@ double median_of(std::vector<double> v) {
 
 }  // namespace
 
+const std::vector<std::string>& explanatory_metrics() {
+  static const std::vector<std::string> paths{
+      "/utilization/moving_loaded",    "/utilization/moving_empty",
+      "/utilization/waiting_busy",     "/utilization/idle",
+      "/release_to_pickup_ticks/mean", "/pickup_to_drop_ticks/mean",
+      "/committed_not_nearest_share",  "/reassignments_per_task"};
+  return paths;
+}
+
 nlohmann::json run_entry(const RunSpec& spec, const std::string& planner, const RunMetrics& m,
                          const std::string& error) {
   nlohmann::json j = {
@@ -70,6 +79,22 @@ nlohmann::json run_entry(const RunSpec& spec, const std::string& planner, const 
        {{"window_ticks", m.window_ticks}, {"per_min", m.throughput_series_per_min()}}},
       {"wall_time_s", m.wall_time_s},
   };
+  // What explains the throughput (issue 14; docs/RESULTS_SCHEMA.md).
+  j["utilization"] = {{"moving_loaded", m.share(m.robot_ticks_moving_loaded)},
+                      {"moving_empty", m.share(m.robot_ticks_moving_empty)},
+                      {"waiting_busy", m.share(m.robot_ticks_waiting_busy)},
+                      {"idle", m.share(m.robot_ticks_idle)}};
+  j["release_to_pickup_ticks"] = {{"mean", m.release_to_pickup_ticks.mean()}};
+  j["pickup_to_drop_ticks"] = {{"mean", m.pickup_to_drop_ticks.mean()}};
+  j["tasks_committed"] = m.tasks_committed;
+  j["committed_not_nearest_share"] =
+      m.tasks_committed > 0
+          ? static_cast<double>(m.committed_not_nearest) / static_cast<double>(m.tasks_committed)
+          : 0.0;
+  j["reassignments"] = m.reassignments;
+  j["reassignments_per_task"] = m.tasks_released > 0 ? static_cast<double>(m.reassignments) /
+                                                           static_cast<double>(m.tasks_released)
+                                                     : 0.0;
   if (!error.empty()) j["error"] = error;
   return j;
 }
@@ -88,6 +113,7 @@ nlohmann::json aggregate_tables(const nlohmann::json& runs) {
   struct Group {
     nlohmann::json head;
     std::vector<double> throughput, alloc_mean;
+    std::map<std::string, std::vector<double>> explain;  // explanatory metrics, where present
   };
   std::vector<std::string> order;
   std::map<std::string, Group> groups;
@@ -106,6 +132,9 @@ nlohmann::json aggregate_tables(const nlohmann::json& runs) {
     }
     it->second.throughput.push_back(r.at("throughput_per_min").get<double>());
     it->second.alloc_mean.push_back(r.at("alloc_time_s").at("mean").get<double>());
+    if (r.contains("utilization"))
+      for (const auto& path : explanatory_metrics())
+        it->second.explain[path].push_back(r.at(nlohmann::json::json_pointer(path)).get<double>());
   }
   nlohmann::json tables = nlohmann::json::array();
   for (const auto& k : order) {
@@ -116,6 +145,11 @@ nlohmann::json aggregate_tables(const nlohmann::json& runs) {
                                {"median", median_of(g.throughput)},
                                {"std", std_of(g.throughput)}};
     t["alloc_time_s"] = {{"mean", mean_of(g.alloc_mean)}, {"std", std_of(g.alloc_mean)}};
+    if (!g.explain.empty()) {  // means over the runs that have them (older runs do not)
+      t["explained_runs"] = g.explain.begin()->second.size();
+      for (const auto& [path, values] : g.explain)
+        t[nlohmann::json::json_pointer(path)] = mean_of(values);
+    }
     tables.push_back(t);
   }
   return tables;

@@ -17,8 +17,13 @@ inline constexpr const char* kResultsSchema = "m2m.results.v1";
 nlohmann::json run_entry(const RunSpec& spec, const std::string& planner, const RunMetrics& m,
                          const std::string& error = "");
 
+// The explanatory metrics of a run entry (issue 14), as JSON pointers, in table order.
+const std::vector<std::string>& explanatory_metrics();
+
 // Aggregation per (map, density, agents, method) over the successful runs, in first-seen order:
-// runs, throughput per minute (mean, median, std), allocation time per call (mean, std).
+// runs, throughput per minute (mean, median, std), allocation time per call (mean, std), and
+// where runs carry them the means of the explanatory metrics (same paths as in a run) over the
+// `explained_runs` runs that have them.
 nlohmann::json aggregate_tables(const nlohmann::json& runs);
 
 // The whole document for `runs` (tables included).

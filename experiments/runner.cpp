@@ -82,8 +82,8 @@ nlohmann::json run_one(const RunSpec& spec, const ExperimentConfig& config,
   RunMetrics metrics;
   metrics.window_ticks = config.window_ticks;
   try {
-    auto allocator =
-        allocators.make(spec.method, method_params, config.file, "methods." + spec.method);
+    auto allocator = allocators.make(method_allocator(spec.method), method_params, config.file,
+                                     "methods." + spec.method);
     auto planner = planners.make(config.planner, config.planner_params, config.file, "planner");
     Simulation sim(warehouse, *allocator, *planner, params);
     try {

@@ -1,12 +1,16 @@
 #include "tables.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iterator>
 #include <map>
 #include <sstream>
 #include <tuple>
 #include <vector>
+
+#include "results.hpp"
+#include "statistics.hpp"
 
 namespace m2m {
 
@@ -36,6 +40,39 @@ std::string paper_value(const nlohmann::json& results, const nlohmann::json& t) 
 }
 
 std::string percent(double density) { return density_key(100 * density) + "%"; }
+
+// Half-width of the 95% t interval of a row's mean throughput over its runs (NaN for one run).
+double throughput_ci95(const nlohmann::json& t) {
+  return ci95_half_width(t["throughput_per_min"]["std"].get<double>(), t["runs"].get<int>());
+}
+
+// "mean ± half-width", or the mean alone when the interval is undefined (one run).
+std::string mean_with_ci(const nlohmann::json& t) {
+  const double half = throughput_ci95(t);
+  const std::string m = fixed(t["throughput_per_min"]["mean"].get<double>(), 2);
+  return std::isnan(half) ? m : m + " ± " + fixed(half, 2);
+}
+
+// Column names of the explanatory metrics (results.hpp explanatory_metrics(), same order).
+const std::vector<std::string>& explanatory_columns() {
+  static const std::vector<std::string> names{
+      "util_moving_loaded",          "util_moving_empty",
+      "util_waiting_busy",           "util_idle",
+      "release_to_pickup_ticks",     "pickup_to_drop_ticks",
+      "committed_not_nearest_share", "reassignments_per_task"};
+  return names;
+}
+
+// A row's explanatory metrics as text (shares with 3 decimals, ticks with 1), or "" when absent.
+std::vector<std::string> explanatory_cells(const nlohmann::json& t) {
+  std::vector<std::string> out;
+  for (const std::string& path : explanatory_metrics()) {
+    const nlohmann::json::json_pointer p(path);
+    const bool ticks = path.find("ticks") != std::string::npos;
+    out.push_back(t.contains(p) ? fixed(t[p].get<double>(), ticks ? 1 : 3) : "");
+  }
+  return out;
+}
 
 // One column group of the paper layout: the tables rows of one (map, density, agents).
 struct Group {
@@ -93,7 +130,7 @@ std::string format_paper_layout(const nlohmann::json& results) {
   out << "| method |";
   std::string rule = "|---|";
   for (const Group& g : groups) {
-    out << " " << group_label(g, groups) << " mean | median | std |"
+    out << " " << group_label(g, groups) << " mean ± 95% CI | median | std |"
         << (g.with_paper ? " paper mean |" : "");
     rule += g.with_paper ? "---|---|---|---|" : "---|---|---|";
   }
@@ -110,9 +147,8 @@ std::string format_paper_layout(const nlohmann::json& results) {
       }
       const nlohmann::json& t = *found->second;
       const auto& th = t["throughput_per_min"];
-      out << " " << fixed(th["mean"].get<double>(), 2) << " | "
-          << fixed(th["median"].get<double>(), 2) << " | " << fixed(th["std"].get<double>(), 2)
-          << " |";
+      out << " " << mean_with_ci(t) << " | " << fixed(th["median"].get<double>(), 2) << " | "
+          << fixed(th["std"].get<double>(), 2) << " |";
       if (g.with_paper) {
         const std::string paper = paper_value(results, t);
         out << " " << (paper.empty() ? "-" : paper) << " |";
@@ -135,12 +171,14 @@ std::string format_tables(const nlohmann::json& results, const std::string& form
   if (csv) {
     out << "map,density,agents,method,runs,throughput_mean,throughput_median,throughput_std,"
            "alloc_ms_mean,alloc_ms_std"
-        << (any_paper ? ",paper_throughput" : "") << "\n";
+        << (any_paper ? ",paper_throughput" : "") << ",throughput_ci95,explained_runs";
+    for (const auto& c : explanatory_columns()) out << "," << c;
+    out << "\n";
   } else {
     out << "| map | density | agents | method | runs | throughput/min mean | median | std | "
            "alloc ms mean | alloc ms std |"
-        << (any_paper ? " paper |" : "") << "\n";
-    out << "|---|---|---|---|---|---|---|---|---|---|" << (any_paper ? "---|" : "") << "\n";
+        << (any_paper ? " paper |" : "") << " ± 95% CI |\n";
+    out << "|---|---|---|---|---|---|---|---|---|---|" << (any_paper ? "---|" : "") << "---|\n";
   }
   for (const auto& t : tables) {
     const auto& th = t["throughput_per_min"];
@@ -159,7 +197,37 @@ std::string format_tables(const nlohmann::json& results, const std::string& form
     for (std::size_t i = 0; i < cells.size(); ++i)
       row += (csv ? (i ? "," : "") : "| ") + cells[i] + (csv ? "" : " ");
     if (any_paper) row += (csv ? "," : "| ") + paper_value(results, t) + (csv ? "" : " ");
+    const double half = throughput_ci95(t);
+    row += (csv ? "," : "| ") + (std::isnan(half) ? std::string(csv ? "" : "-") : fixed(half, 2)) +
+           (csv ? "" : " ");
+    if (csv) {
+      row += "," + (t.contains("explained_runs") ? std::to_string(t["explained_runs"].get<int>())
+                                                 : std::string());
+      for (const std::string& c : explanatory_cells(t)) row += "," + c;
+    }
     out << row << (csv ? "" : "|") << "\n";
+  }
+  if (!csv) out << format_explanatory_metrics(results);
+  return out.str();
+}
+
+std::string format_explanatory_metrics(const nlohmann::json& results) {
+  std::ostringstream out;
+  bool any = false;
+  for (const auto& t : results["tables"]) {
+    if (!t.contains("explained_runs")) continue;
+    if (!any) {
+      out << "\n| map | density | agents | method | runs | moving loaded | moving empty | "
+             "waiting busy | idle | release to pickup (ticks) | pickup to drop (ticks) | "
+             "not nearest free | reassignments per task |\n"
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      any = true;
+    }
+    out << "| " << t["map"].get<std::string>() << " | " << density_key(t["density"].get<double>())
+        << " | " << t["agents"].get<int>() << " | " << t["method"].get<std::string>() << " | "
+        << t["explained_runs"].get<int>() << " |";
+    for (const std::string& c : explanatory_cells(t)) out << " " << c << " |";
+    out << "\n";
   }
   return out.str();
 }

@@ -23,6 +23,27 @@ void RunMetrics::record_completion(std::int64_t tick, std::int64_t service_ticks
   ++completed_per_window[w];
 }
 
+void RunMetrics::record_robot_tick(bool busy, bool carrying, bool moved) {
+  if (!busy)
+    ++robot_ticks_idle;
+  else if (!moved)
+    ++robot_ticks_waiting_busy;
+  else if (carrying)
+    ++robot_ticks_moving_loaded;
+  else
+    ++robot_ticks_moving_empty;
+}
+
+std::int64_t RunMetrics::robot_ticks() const {
+  return robot_ticks_moving_loaded + robot_ticks_moving_empty + robot_ticks_waiting_busy +
+         robot_ticks_idle;
+}
+
+double RunMetrics::share(std::int64_t robot_ticks_in_state) const {
+  const std::int64_t all = robot_ticks();
+  return all > 0 ? static_cast<double>(robot_ticks_in_state) / static_cast<double>(all) : 0.0;
+}
+
 double RunMetrics::throughput_per_min() const {
   return ticks > 0 ? static_cast<double>(tasks_completed) / static_cast<double>(ticks) * 60.0 : 0.0;
 }

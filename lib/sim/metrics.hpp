@@ -1,6 +1,9 @@
 #pragma once
 // What one run measures (DESIGN.md §4 "runs"): throughput = tasks completed / ticks * 60
-// (tasks per simulated minute), a throughput series per window, and per-call timings.
+// (tasks per simulated minute), a throughput series per window, and per-call timings; and the
+// quantities that explain a throughput (issue 14): how robots spend their ticks, how long a task
+// waits for its pickup and travels to its drop, how often a task is committed to a robot that is
+// not the nearest free one, and how often a task changes robot before it is picked.
 #include <cstdint>
 #include <vector>
 
@@ -34,7 +37,29 @@ struct RunMetrics {
   std::vector<std::int64_t> completed_per_window;
   double wall_time_s = 0.0;
 
+  // Robot-ticks by state, one per robot per executed tick (they sum to ticks * robots). A robot is
+  // busy while it has a committed task; "moving" means its cell changed in that tick.
+  std::int64_t robot_ticks_moving_loaded = 0;  // busy, carrying, moved
+  std::int64_t robot_ticks_moving_empty = 0;   // busy, not carrying (on its way to the pickup)
+  std::int64_t robot_ticks_waiting_busy = 0;   // busy, stayed in place (blocked, pick or place)
+  std::int64_t robot_ticks_idle = 0;           // no committed task, moving (home, aside) or not
+  RunningStats release_to_pickup_ticks;        // over picked tasks
+  RunningStats pickup_to_drop_ticks;           // over completed tasks
+  // A task is committed when it becomes its robot's first task: at an allocation (to a robot
+  // without a committed task) or at a drop (the next task of the robot's sequence). It counts as
+  // not-nearest when another free robot (no committed task at that moment) was strictly closer,
+  // by grid distance, to the task's chosen start cell than its robot.
+  std::int64_t tasks_committed = 0;
+  std::int64_t committed_not_nearest = 0;
+  // A task's robot changed between two allocations (a queued task moved to another robot's
+  // sequence), or a deadlock exchange gave its committed task to another robot.
+  std::int64_t reassignments = 0;
+
   void record_completion(std::int64_t tick, std::int64_t service_ticks);
+  void record_robot_tick(bool busy, bool carrying, bool moved);
+  std::int64_t robot_ticks() const;
+  // Shares of robot_ticks(); 0 when there are none.
+  double share(std::int64_t robot_ticks_in_state) const;
   double throughput_per_min() const;
   std::vector<double> throughput_series_per_min() const;
 };

@@ -153,18 +153,33 @@ void Simulation::allocate() {
     throw SimulationError("tick " + std::to_string(tick_) + ": allocator '" +
                           params_.allocator_name + "' returned an invalid allocation: " + error);
 
+  std::vector<bool> free;
+  for (const RobotState& r : robots_) free.push_back(r.sequence.empty());
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     for (const Assignment& a : allocation.sequences[i]) {
       TaskRecord& t = tasks_.at(a.task);
       t.start = a.start;
       t.destination = a.destination;
       t.robot = static_cast<int>(i);
+      if (t.last_robot >= 0 && t.last_robot != t.robot) ++metrics_.reassignments;
+      t.last_robot = t.robot;
       inventory_.reserve(a.start, a.task);
       inventory_.reserve(a.destination, a.task);
       robots_[i].sequence.push_back(a.task);
       robots_[i].sent_home = false;
     }
+    if (free[i] && !robots_[i].sequence.empty()) count_commitment(i, free);
   }
+}
+
+void Simulation::count_commitment(std::size_t i, const std::vector<bool>& free) {
+  const Cell start = tasks_.at(robots_[i].sequence.front()).start;
+  const int own = warehouse_.dist(robots_[i].cell, start);
+  bool nearest = true;
+  for (std::size_t j = 0; j < robots_.size() && nearest; ++j)
+    nearest = j == i || !free[j] || warehouse_.dist(robots_[j].cell, start) >= own;
+  ++metrics_.tasks_committed;
+  if (!nearest) ++metrics_.committed_not_nearest;
 }
 
 std::vector<Cell> Simulation::current_goals() const {
@@ -255,6 +270,8 @@ bool Simulation::break_deadlock() {
     changed |= r.sequence.front() != task;
     r.sequence.front() = task;
     tasks_.at(task).robot = static_cast<int>(holders[k]);
+    if (tasks_.at(task).last_robot != tasks_.at(task).robot) ++metrics_.reassignments;
+    tasks_.at(task).last_robot = tasks_.at(task).robot;
   }
   // Carrying robots of one task type exchange destinations or take empty cells.
   std::vector<CarryingRobot> carrying;
@@ -291,6 +308,9 @@ void Simulation::move() {
   const std::string error = validate_tick(warehouse_.grid, before, after);
   if (!error.empty())
     throw SimulationError("tick " + std::to_string(tick_) + ": illegal joint move: " + error);
+  for (std::size_t i = 0; i < robots_.size(); ++i)
+    metrics_.record_robot_tick(!robots_[i].sequence.empty(), robots_[i].carrying,
+                               before[i] != after[i]);
   for (std::size_t i = 0; i < robots_.size(); ++i) robots_[i].cell = after[i];
 }
 
@@ -305,6 +325,8 @@ void Simulation::pick(RobotState& robot, TaskRecord& t) {
     --open_.outbound_waiting[static_cast<std::size_t>(sku)];
   }
   t.picked = true;
+  t.picked_tick = tick_ + 1;  // the tick at which the robot stands on the start, as in drop()
+  metrics_.release_to_pickup_ticks.add(static_cast<double>(t.picked_tick - t.task.release_tick));
   robot.carrying = true;
 }
 
@@ -319,9 +341,15 @@ void Simulation::drop(RobotState& robot, TaskRecord& t) {
   inventory_.unreserve(t.destination, t.task.id);
   --open_.total;
   metrics_.record_completion(now, now - t.task.release_tick);
+  metrics_.pickup_to_drop_ticks.add(static_cast<double>(now - t.picked_tick));
   robot.carrying = false;
   robot.sequence.erase(robot.sequence.begin());
   tasks_.erase(t.task.id);
+  if (!robot.sequence.empty()) {
+    std::vector<bool> free;
+    for (const RobotState& r : robots_) free.push_back(r.sequence.empty());
+    count_commitment(static_cast<std::size_t>(&robot - robots_.data()), free);
+  }
 }
 
 void Simulation::serve() {

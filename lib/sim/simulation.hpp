@@ -63,6 +63,8 @@ struct TaskRecord {
   Cell destination = kNoCell;
   int robot = -1;
   bool picked = false;
+  std::int64_t picked_tick = -1;  // metrics: pickup to drop
+  int last_robot = -1;            // metrics: the robot of its last allocation (reassignments)
 };
 
 class Simulation {
@@ -94,6 +96,8 @@ class Simulation {
   std::vector<Cell> current_goals() const;
   void pick(RobotState& robot, TaskRecord& task);
   void drop(RobotState& robot, TaskRecord& task);
+  // Metrics: robot i's first task was just committed; free[j]: robot j has no committed task.
+  void count_commitment(std::size_t i, const std::vector<bool>& free);
 
   const Warehouse& warehouse_;
   Allocator& allocator_;

@@ -1,0 +1,158 @@
+#include "compare_command.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <tuple>
+
+#include "util/input_error.hpp"
+
+namespace m2m {
+
+namespace {
+
+using Condition =
+    std::tuple<std::string, double, int, std::string>;  // map, density, agents, planner
+
+// The metric's value in a run: a numeric field, or a dotted path into nested objects.
+std::optional<double> metric_of(const nlohmann::json& run, const std::string& metric) {
+  const nlohmann::json* node = &run;
+  std::size_t from = 0;
+  while (true) {
+    const std::size_t dot = metric.find('.', from);
+    const std::string key = metric.substr(from, dot == std::string::npos ? dot : dot - from);
+    if (!node->is_object() || !node->contains(key)) return std::nullopt;
+    node = &(*node)[key];
+    if (dot == std::string::npos) break;
+    from = dot + 1;
+  }
+  if (!node->is_number()) return std::nullopt;
+  return node->get<double>();
+}
+
+std::string number(double v, int digits) {
+  if (std::isnan(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string p_value(double p) {
+  if (std::isnan(p)) return "-";
+  if (p < 0.0001) return "<0.0001";
+  return number(p, 4);
+}
+
+std::string condition_text(const Condition& c) {
+  std::ostringstream out;
+  out << std::get<0>(c) << " " << 100 * std::get<1>(c) << "% M=" << std::get<2>(c) << " "
+      << std::get<3>(c);
+  return out.str();
+}
+
+std::string seed_list(const std::map<std::uint64_t, double>& by_seed) {
+  std::string out;
+  for (const auto& [seed, value] : by_seed) out += (out.empty() ? "" : ",") + std::to_string(seed);
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace
+
+std::vector<ComparisonRow> compare_methods(const nlohmann::json& results,
+                                           const std::string& baseline, const std::string& metric,
+                                           const std::string& file) {
+  // value[condition][method][seed], conditions and methods in first-seen order.
+  std::vector<Condition> conditions;
+  std::map<Condition, std::vector<std::string>> methods;
+  std::map<Condition, std::map<std::string, std::map<std::uint64_t, double>>> value;
+  std::vector<std::string> all_methods;
+  bool baseline_seen = false, metric_seen = false;
+  for (const auto& r : results.at("runs")) {
+    if (r.value("status", "") != "ok") continue;
+    const std::string method = r.at("method").get<std::string>();
+    baseline_seen |= method == baseline;
+    if (std::find(all_methods.begin(), all_methods.end(), method) == all_methods.end())
+      all_methods.push_back(method);
+    const std::optional<double> v = metric_of(r, metric);
+    if (!v) continue;
+    metric_seen = true;
+    const Condition c{r.at("map").get<std::string>(), r.at("density").get<double>(),
+                      r.at("agents").get<int>(), r.value("planner", "")};
+    if (!methods.count(c)) conditions.push_back(c);
+    auto& ms = methods[c];
+    if (std::find(ms.begin(), ms.end(), method) == ms.end()) ms.push_back(method);
+    value[c][method][r.at("seed").get<std::uint64_t>()] = *v;
+  }
+  if (!baseline_seen) {
+    std::string names;
+    for (const auto& m : all_methods) names += (names.empty() ? "" : ", ") + m;
+    throw_input_error(file, 0,
+                      "the baseline method '" + baseline + "' has no successful run (methods: " +
+                          (names.empty() ? "none" : names) + ")");
+  }
+  if (!metric_seen)
+    throw_input_error(file, 0,
+                      "no successful run has the metric '" + metric +
+                          "' (a numeric run field, or a path like utilization.idle)");
+
+  std::vector<ComparisonRow> rows;
+  for (const Condition& c : conditions) {
+    const auto& by_method = value[c];
+    const auto base = by_method.find(baseline);
+    if (base == by_method.end()) continue;  // the baseline was not run here
+    for (const std::string& method : methods[c]) {
+      if (method == baseline) continue;
+      const auto& other = by_method.at(method);
+      std::vector<double> x, y;
+      for (const auto& [seed, v] : other)
+        if (base->second.count(seed)) {
+          x.push_back(v);
+          y.push_back(base->second.at(seed));
+        }
+      if (x.empty())
+        throw_input_error(file, 0,
+                          "no common seeds of '" + method + "' (seeds " + seed_list(other) +
+                              ") and the baseline '" + baseline + "' (seeds " +
+                              seed_list(base->second) + ") in " + condition_text(c) +
+                              " with the metric '" + metric + "'");
+      ComparisonRow row{std::get<0>(c), std::get<1>(c), std::get<2>(c), std::get<3>(c),
+                        method,         mean(y),        mean(x),        paired_test(x, y)};
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+std::string format_comparison(const std::vector<ComparisonRow>& rows, const std::string& baseline,
+                              const std::string& metric) {
+  std::ostringstream out;
+  out << "Paired differences " << metric << "(method) - " << metric << "(" << baseline
+      << ") over common seeds: mean, 95% t interval, paired t-test and exact Wilcoxon "
+         "signed-rank p (two-sided); * = paired t p < 0.05.\n\n";
+  out << "| map | density | agents | planner | method | n | " << baseline
+      << " | method | diff | 95% CI | diff % | p (t) | p (Wilcoxon) | |\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const ComparisonRow& r : rows) {
+    const int digits = std::fabs(r.baseline_mean) >= 10 ? 2 : 4;
+    const PairedTest& t = r.test;
+    const std::string ci = std::isnan(t.ci95_half)
+                               ? "-"
+                               : "[" + number(t.mean_diff - t.ci95_half, digits) + ", " +
+                                     number(t.mean_diff + t.ci95_half, digits) + "]";
+    const std::string rel =
+        r.baseline_mean != 0.0 ? number(100.0 * t.mean_diff / r.baseline_mean, 1) : "-";
+    std::ostringstream density;
+    density << r.density;
+    out << "| " << r.map << " | " << density.str() << " | " << r.agents << " | " << r.planner
+        << " | " << r.method << " | " << t.n << " | " << number(r.baseline_mean, digits) << " | "
+        << number(r.method_mean, digits) << " | " << number(t.mean_diff, digits) << " | " << ci
+        << " | " << rel << " | " << p_value(t.p_t) << " | " << p_value(t.p_wilcoxon) << " | "
+        << (!std::isnan(t.p_t) && t.p_t < 0.05 ? "*" : "") << " |\n";
+  }
+  return out.str();
+}
+
+}  // namespace m2m
