@@ -75,3 +75,32 @@ TEST_CASE("validate and list succeed on good input", "[cli]") {
   CHECK(run_cli("list").code == 0);
   CHECK(run_cli("map restricted --grid").code == 0);
 }
+
+TEST_CASE("m2m compare: bad input exits with code 2 naming what is missing", "[cli][compare]") {
+  const std::string run_a =
+      R"({"map": "restricted", "density": 0.3, "agents": 40, "planner": "pbs", "method": "a",
+          "seed": 1, "status": "ok", "throughput_per_min": 100.0})";
+  const std::string run_b =
+      R"({"map": "restricted", "density": 0.3, "agents": 40, "planner": "pbs", "method": "b",
+          "seed": 2, "status": "ok", "throughput_per_min": 101.0})";
+  const fs::path file = write_temp(
+      "cmp.json", R"({"schema": "m2m.results.v1", "runs": [)" + run_a + "," + run_b + "]}");
+  const Outcome absent = run_cli("compare '" + file.string() + "' --baseline m2m");
+  CHECK(absent.code == 2);
+  CHECK_THAT(absent.err, Contains("cmp.json") && Contains("baseline method 'm2m'") &&
+                             Contains("methods: a, b"));
+  const Outcome no_common = run_cli("compare '" + file.string() + "' --baseline a");
+  CHECK(no_common.code == 2);
+  CHECK_THAT(no_common.err, Contains("no common seeds of 'b' (seeds 2) and the baseline 'a'"));
+  const Outcome metric =
+      run_cli("compare '" + file.string() + "' --baseline a --metric utilization.idle");
+  CHECK(metric.code == 2);
+  CHECK_THAT(metric.err, Contains("no successful run has the metric 'utilization.idle'"));
+
+  const fs::path v2 = write_temp("v2.json", R"({"schema": "m2m.results.v2", "runs": []})");
+  const Outcome schema = run_cli("compare '" + v2.string() + "' --baseline a");
+  CHECK(schema.code == 2);
+  CHECK_THAT(schema.err, Contains("v2.json") && Contains("m2m.results.v1"));
+  fs::remove(file);
+  fs::remove(v2);
+}

@@ -1,0 +1,93 @@
+// `m2m compare` (issue 14): paired differences against a baseline method over common seeds, with
+// hand-computed intervals and p-values, and its bad input.
+#include <catch2/catch.hpp>
+#include <string>
+
+#include "compare_command.hpp"
+#include "util/input_error.hpp"
+
+using namespace m2m;
+using Catch::Matchers::Contains;
+using nlohmann::json;
+
+namespace {
+
+json run(const std::string& method, double density, int seed, double throughput,
+         const std::string& status = "ok") {
+  return {{"map", "restricted"},
+          {"density", density},
+          {"agents", 40},
+          {"planner", "pbs"},
+          {"method", method},
+          {"seed", seed},
+          {"status", status},
+          {"throughput_per_min", throughput},
+          {"utilization", {{"idle", throughput / 1000}}}};
+}
+
+json results(json runs) { return {{"schema", "m2m.results.v1"}, {"runs", runs}}; }
+
+}  // namespace
+
+TEST_CASE("compare pairs every method with the baseline over the common seeds", "[compare]") {
+  const json r = results(json::array({
+      run("a", 0.3, 1, 100), run("a", 0.3, 2, 102), run("a", 0.3, 3, 104), run("b", 0.3, 1, 101),
+      run("b", 0.3, 2, 104), run("b", 0.3, 3, 107),
+      run("b", 0.3, 4, 999),          // seed 4 has no baseline run: left out
+      run("b", 0.3, 5, 0, "failed"),  // failed runs are left out
+      run("b", 0.9, 1, 50),           // no baseline at 90%: no row
+  }));
+  const auto rows = compare_methods(r, "a", "throughput_per_min", "r.json");
+  REQUIRE(rows.size() == 1);
+  const ComparisonRow& row = rows[0];
+  CHECK(row.method == "b");
+  CHECK(row.baseline_mean == Approx(102.0));
+  CHECK(row.method_mean == Approx(104.0));
+  // d = {1, 2, 3}: mean 2, half-width t_{0.975,2} / sqrt 3 = 2.4841, p_t = 1 - sqrt(6/7),
+  // Wilcoxon: all three positive, 2/8.
+  CHECK(row.test.n == 3);
+  CHECK(row.test.ci95_half == Approx(4.302652729749464 / std::sqrt(3.0)));
+  CHECK(row.test.p_t == Approx(0.07417990022744858));
+  CHECK(row.test.p_wilcoxon == Approx(0.25));
+  CHECK(format_comparison(rows, "a", "throughput_per_min") ==
+        "Paired differences throughput_per_min(method) - throughput_per_min(a) over common seeds: "
+        "mean, 95% t interval, paired t-test and exact Wilcoxon signed-rank p (two-sided); * = "
+        "paired t p < 0.05.\n\n"
+        "| map | density | agents | planner | method | n | a | method | diff | 95% CI | diff % | "
+        "p (t) | p (Wilcoxon) | |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+        "| restricted | 0.3 | 40 | pbs | b | 3 | 102.00 | 104.00 | 2.00 | [-0.48, 4.48] | 2.0 | "
+        "0.0742 | 0.2500 |  |\n");
+}
+
+TEST_CASE("compare marks p < 0.05 and reads dotted metric paths", "[compare]") {
+  json runs = json::array();
+  for (int s = 1; s <= 5; ++s) {
+    runs.push_back(run("a", 0.3, s, 100 + s));
+    runs.push_back(run("b", 0.3, s, 110 + s + (s % 2 ? 0.5 : -0.5)));  // d = 10 +- 0.5
+  }
+  const auto rows = compare_methods(results(runs), "a", "utilization.idle", "r.json");
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0].baseline_mean == Approx(0.103));
+  CHECK(rows[0].test.mean_diff == Approx(0.0101));
+  CHECK(rows[0].test.p_t < 1e-4);
+  CHECK(rows[0].test.p_wilcoxon == Approx(0.0625));  // the smallest exact p with 5 pairs
+  CHECK_THAT(
+      format_comparison(rows, "a", "utilization.idle"),
+      Contains("| b | 5 | 0.1030 | 0.1131 | 0.0101 | [") && Contains("| <0.0001 | 0.0625 | * |"));
+}
+
+TEST_CASE("compare names what is missing", "[compare]") {
+  const json r = results(json::array(
+      {run("a", 0.3, 1, 100), run("a", 0.3, 2, 100), run("c", 0.3, 7, 90), run("c", 0.3, 8, 91)}));
+  CHECK_THROWS_MATCHES(
+      compare_methods(r, "m2m", "throughput_per_min", "r.json"), InputError,
+      Catch::Matchers::Message(
+          "r.json: the baseline method 'm2m' has no successful run (methods: a, c)"));
+  CHECK_THROWS_WITH(
+      compare_methods(r, "a", "throughput_per_min", "r.json"),
+      Contains("no common seeds of 'c' (seeds 7,8) and the baseline 'a' (seeds 1,2)") &&
+          Contains("restricted 30% M=40 pbs"));
+  CHECK_THROWS_WITH(compare_methods(r, "a", "no_such_field", "r.json"),
+                    Contains("no successful run has the metric 'no_such_field'"));
+}
