@@ -115,3 +115,18 @@ TEST_CASE("Method parameters are checked by name, type and range", "[config][err
   CHECK_THAT(error_of("sweep: {method: [nearest]}\nmethods: {nearset: {}}\n"),
              Contains("'methods.nearset'") && Contains("did you mean 'nearest'"));
 }
+
+TEST_CASE("A method variant BASE@LABEL runs BASE with its own parameters", "[config]") {
+  const ExperimentConfig c = parse(
+      "seeds: 1\nticks: 50\nsweep: {method: [m2m, m2m@beta1]}\n"
+      "methods: {m2m@beta1: {beta: 1}}\n");
+  CHECK(method_allocator("m2m@beta1") == "m2m");
+  CHECK(method_allocator("lns-pbs") == "lns-pbs");
+  CHECK(c.resolved["methods"]["m2m@beta1"]["beta"] == 1);
+  CHECK(c.resolved["methods"]["m2m"]["beta"] == 3);
+  CHECK(expand_runs(c)[1].method == "m2m@beta1");
+  CHECK_THAT(error_of("sweep: {method: [m2n@beta1]}\n"),
+             Contains("unknown method 'm2n@beta1'") && Contains("did you mean 'm2m'"));
+  CHECK_THAT(error_of("sweep: {method: [nearest@x]}\nmethods: {nearest@x: {beta: 1}}\n"),
+             Contains("methods.nearest@x"));
+}
