@@ -72,9 +72,10 @@ SimParams sim_params(const Case& c, const std::string& allocator_name) {
 // Runs `c` with `allocator_name`, checking the invariants after every tick; the first violation
 // fails the test with its tick. `planner_params` null: the planner's defaults.
 Outcome run_observed(const std::string& allocator_name, const Case& c,
-                     const YAML::Node& planner_params = YAML::Node()) {
+                     const YAML::Node& planner_params = YAML::Node(),
+                     const std::string& planner_name = "pbs") {
   auto allocator = make_allocator(allocator_name);
-  auto planner = registries().planners.make("pbs", planner_params, "test", "planner");
+  auto planner = registries().planners.make(planner_name, planner_params, "test", "planner");
   const SimParams p = sim_params(c, allocator_name);
   Simulation sim(warehouse(c.map), *allocator, *planner, p);
   test::SimObserver observer(sim, allocator->beta(), p.tasks.max_active);
@@ -180,4 +181,21 @@ TEST_CASE("At 90% density the storage fill holds its target", "[sim][properties]
     fill.push_back(sim.inventory().fill_pct());
   }
   CHECK(mean_fill_deviation(fill, c.density) <= kFillBand);
+}
+
+TEST_CASE("Lifelong invariants hold with the pibt planner for every registered allocator",
+          "[sim][properties][pibt]") {
+  // PIBT plans one tick per call (mapf/pibt_planner.hpp), so these runs also check that the
+  // simulation replans every tick; 100 robots on restricted-27x50 crowd its dead-end aisles.
+  static const std::vector<std::string> maps{"restricted", "open_top", "open"};
+  const std::vector<std::string> names = registries().allocators.names();
+  for (std::size_t a = 0; a < names.size(); ++a) {
+    const Case c{maps[a % 3], a % 2 ? 0.6 : 0.3, a % 2 ? 40 : 100, a + 1, 600};
+    DYNAMIC_SECTION(names[a] << " on " << c.map << ", " << c.agents << " robots") {
+      const Outcome o = run_observed(names[a], c, YAML::Node(), "pibt");
+      CHECK(o.metrics.collisions == 0);
+      CHECK(o.metrics.planner_calls == c.ticks);
+      CHECK(o.metrics.tasks_completed > 0);
+    }
+  }
 }
