@@ -69,6 +69,13 @@ nlohmann::json run_entry(const RunSpec& spec, const std::string& planner, const 
       {"throughput_series",
        {{"window_ticks", m.window_ticks}, {"per_min", m.throughput_series_per_min()}}},
       {"wall_time_s", m.wall_time_s},
+      {"phase_time_s",
+       {{"release", m.phase_time_s.release},
+        {"allocate", m.phase_time_s.allocate},
+        {"plan", m.phase_time_s.plan},
+        {"move", m.phase_time_s.move},
+        {"validate", m.phase_time_s.validate},
+        {"serve", m.phase_time_s.serve}}},
   };
   if (!error.empty()) j["error"] = error;
   return j;
@@ -168,6 +175,7 @@ nlohmann::json without_timings(const nlohmann::json& doc) {
     r.erase("alloc_time_s");
     r.erase("plan_time_s");
     r.erase("wall_time_s");
+    r.erase("phase_time_s");
   };
   if (out.contains("runs"))
     for (auto& r : out["runs"]) strip_run(r);

@@ -20,6 +20,12 @@ class RunningStats {
   double mean_ = 0.0, m2_ = 0.0, max_ = 0.0;
 };
 
+// Wall time of each phase of a tick, summed over the run (issue 12): releasing tasks, allocating,
+// planning, moving (building the joint step), validating it, and serving picks and drops.
+struct PhaseTimes {
+  double release = 0.0, allocate = 0.0, plan = 0.0, move = 0.0, validate = 0.0, serve = 0.0;
+};
+
 struct RunMetrics {
   std::int64_t ticks = 0;
   std::int64_t tasks_released = 0;
@@ -33,6 +39,7 @@ struct RunMetrics {
   int window_ticks = 600;
   std::vector<std::int64_t> completed_per_window;
   double wall_time_s = 0.0;
+  PhaseTimes phase_time_s;
 
   void record_completion(std::int64_t tick, std::int64_t service_ticks);
   double throughput_per_min() const;

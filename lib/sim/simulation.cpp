@@ -81,11 +81,24 @@ RunMetrics Simulation::run(const std::function<void(std::int64_t)>& progress) {
 }
 
 void Simulation::step() {
+  PhaseTimes& ph = metrics_.phase_time_s;
+  Stopwatch clock;
+  const auto lap = [&clock](double& total) {
+    total += clock.seconds();
+    clock = Stopwatch();
+  };
   release();
+  lap(ph.release);
   allocate();
+  lap(ph.allocate);
   plan();
+  lap(ph.plan);
+  const double validated = ph.validate;
   move();
+  lap(ph.move);
+  ph.move -= ph.validate - validated;  // move() times its validation separately
   serve();
+  lap(ph.serve);
   ++tick_;
   metrics_.ticks = tick_;
 }
@@ -288,7 +301,9 @@ void Simulation::move() {
     // Past a windowed plan's guarantee every robot waits, which is always collision-free.
     after.push_back(safe && !p.empty() ? p[k] : robots_[i].cell);
   }
+  const Stopwatch validation;
   const std::string error = validate_tick(warehouse_.grid, before, after);
+  metrics_.phase_time_s.validate += validation.seconds();
   if (!error.empty())
     throw SimulationError("tick " + std::to_string(tick_) + ": illegal joint move: " + error);
   for (std::size_t i = 0; i < robots_.size(); ++i) robots_[i].cell = after[i];
