@@ -112,6 +112,11 @@ void read_tasks(ParamReader& root, ExperimentConfig& c) {
   r.read("release_per_tick", c.tasks.release_per_tick, 1, 10'000);
   r.read("max_active", c.tasks.max_active, 1, 1'000'000);
   r.read("skus", c.tasks.skus, 1, 100'000);
+  // Scaled to the fleet (issue 12), read only when given so that other configs echo as before.
+  if (r.has("release_per_100_robots"))
+    r.read("release_per_100_robots", c.release_per_100_robots, 1, 100'000);
+  if (r.has("max_active_per_100_robots"))
+    r.read("max_active_per_100_robots", c.max_active_per_100_robots, 1, 1'000'000);
   r.finish();
   root.accept("tasks", r.echo());
 }
@@ -226,6 +231,7 @@ ExperimentConfig parse_config(const std::string& yaml_text, const std::string& f
   r.read("pick_ticks", c.pick_ticks, 0, 10'000);
   r.read("place_ticks", c.place_ticks, 0, 10'000);
   r.read("deadlock_breaking", c.deadlock_breaking);
+  r.read("distance_cache_mb", c.distance_cache_mb, 1, 1 << 20);
   read_seeds(r, c);
   read_sweep(r, c, allocators);
   read_tasks(r, c);

@@ -34,6 +34,10 @@ struct ExperimentConfig {
   int pick_ticks = 0, place_ticks = 0;
   int window_ticks = 600;
   bool deadlock_breaking = true;  // SimParams::deadlock_breaking
+  int distance_cache_mb = 1024;   // memory bound of each map's distance rows (MiB)
+  // When set (> 0), a run's release_per_tick and max_active are these per 100 robots of its fleet
+  // (at least 1), overriding tasks.release_per_tick and tasks.max_active.
+  int release_per_100_robots = 0, max_active_per_100_robots = 0;
   // Optional reference numbers from the paper: paper[map][density][method] = throughput/min.
   nlohmann::json paper = nlohmann::json::object();
   nlohmann::json resolved;  // the config with every default filled in, echoed into results

@@ -1,5 +1,6 @@
 #include "runner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <iostream>
@@ -38,7 +39,9 @@ std::string format_seconds(double s) {
 // that decide a run's outcome (everything but the sweep's extent, its name, output and the
 // paper's reference numbers; a method's parameters only where both have the method), or "".
 std::string differing_setting(const nlohmann::json& previous, const nlohmann::json& current) {
-  static const std::set<std::string> extent{"name", "output", "paper", "seeds", "sweep", "methods"};
+  // distance_cache_mb bounds memory only: distances are exact whatever it is.
+  static const std::set<std::string> extent{
+      "name", "output", "paper", "seeds", "sweep", "methods", "distance_cache_mb"};
   for (const auto& [key, value] : current.items()) {
     if (extent.count(key)) continue;
     if (!previous.contains(key) || previous[key] != value) return key;
@@ -71,6 +74,10 @@ nlohmann::json run_one(const RunSpec& spec, const ExperimentConfig& config,
   params.agents = spec.agents;
   params.density = spec.density;
   params.tasks = config.tasks;
+  if (config.release_per_100_robots > 0)
+    params.tasks.release_per_tick = std::max(1, spec.agents * config.release_per_100_robots / 100);
+  if (config.max_active_per_100_robots > 0)
+    params.tasks.max_active = std::max(1, spec.agents * config.max_active_per_100_robots / 100);
   params.pick_ticks = config.pick_ticks;
   params.place_ticks = config.place_ticks;
   params.window_ticks = config.window_ticks;
@@ -134,7 +141,9 @@ SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& opti
   std::map<std::string, std::unique_ptr<Warehouse>> warehouses;
   for (const RunSpec& r : todo)
     if (!warehouses.count(r.map))
-      warehouses.emplace(r.map, std::make_unique<Warehouse>(load_map_spec(r.map).grid));
+      warehouses.emplace(r.map, std::make_unique<Warehouse>(
+                                    load_map_spec(r.map).grid,
+                                    static_cast<std::size_t>(config.distance_cache_mb) << 20));
 
   std::mutex mutex;
   nlohmann::json finished = done;

@@ -9,7 +9,9 @@
 namespace m2m {
 
 struct Warehouse {
-  explicit Warehouse(Grid g) : grid(std::move(g)), dist(grid) {}
+  // `distance_cache_bytes` bounds the distance rows kept (grid/distance_table.hpp).
+  explicit Warehouse(Grid g, std::size_t distance_cache_bytes = DistanceTable::kDefaultCacheBytes)
+      : grid(std::move(g)), dist(grid, distance_cache_bytes) {}
   Warehouse(const Warehouse&) = delete;
   Warehouse& operator=(const Warehouse&) = delete;
 
