@@ -1,45 +1,102 @@
 #include "alloc/nearest.hpp"
 
 #include <limits>
-#include <unordered_set>
+#include <map>
+#include <tuple>
+#include <utility>
 
 namespace m2m {
 
+namespace {
+
+// The tasks of one (start set, destination set) pair: they cost a robot the same, so only the
+// first untaken one (in task order) can be its choice, and each start's cheapest destination is
+// shared by all of them.
+struct TaskGroup {
+  const std::vector<Cell>* starts = nullptr;
+  const std::vector<Cell>* destinations = nullptr;
+  std::vector<std::size_t> tasks;  // task indices, increasing
+  std::size_t next = 0;            // first possibly untaken entry of `tasks`
+  // Per start: the first destination (in set order) nearest to it among the unused cells, and
+  // its distance; kNoCell until computed. Valid while that destination is unused: removing other
+  // cells can neither lower the minimum nor put an equal one before it.
+  std::vector<std::pair<Cell, int>> cheapest;
+};
+
+}  // namespace
+
+// Exactly the rule of nearest.hpp: a robot's choice minimises d(robot, s) + d(s, d), ties to the
+// lowest task index, then the first start, then the first destination in set order. Computed per
+// group of tasks with equal cell sets (outbound tasks of one SKU, all inbound tasks), with each
+// start's cheapest destination found once and kept while it stays unused, so a robot costs one
+// lookup per start cell of each group rather than |tasks| x |S| x |D|.
 Allocation allocate_nearest(const AllocationProblem& problem) {
   const Stopwatch clock;
   Allocation out;
   out.sequences.resize(problem.robots.size());
   std::vector<char> task_taken(problem.tasks.size(), 0);
-  std::unordered_set<Cell> used;
+  std::vector<char> used(static_cast<std::size_t>(problem.grid->size()), 0);
   const DistanceTable& dist = *problem.dist;
+
+  std::vector<TaskGroup> groups;
+  std::map<std::pair<int, int>, std::size_t> group_of;
+  for (std::size_t n = 0; n < problem.tasks.size(); ++n) {
+    const FreeTaskView& task = problem.tasks[n];
+    const auto [it, fresh] =
+        group_of.try_emplace({task.start_set, task.destination_set}, groups.size());
+    if (fresh) {
+      TaskGroup g;
+      g.starts = &problem.cell_sets[static_cast<std::size_t>(task.start_set)];
+      g.destinations = &problem.cell_sets[static_cast<std::size_t>(task.destination_set)];
+      g.cheapest.assign(g.starts->size(), {kNoCell, 0});
+      groups.push_back(std::move(g));
+    }
+    groups[it->second].tasks.push_back(n);
+  }
+  auto cheapest = [&](TaskGroup& g, std::size_t si) -> std::pair<Cell, int> {
+    auto& c = g.cheapest[si];
+    if (c.first != kNoCell && !used[static_cast<std::size_t>(c.first)]) return c;
+    const Cell s = (*g.starts)[si];
+    c = {kNoCell, std::numeric_limits<int>::max()};
+    for (const Cell d : *g.destinations) {
+      if (d == s || used[static_cast<std::size_t>(d)]) continue;
+      const int cost = dist(s, d);
+      if (cost < c.second) c = {d, cost};
+    }
+    return c;
+  };
+
   for (std::size_t r = 0; r < problem.robots.size(); ++r) {
     const RobotView& robot = problem.robots[r];
     if (robot.committed_task != kNoTask || problem.beta < 1) continue;
-    int best = std::numeric_limits<int>::max();
+    // Best (cost, task index, start index) so far, and its assignment.
+    std::tuple<int, std::size_t, std::size_t> best{std::numeric_limits<int>::max(), 0, 0};
     Assignment choice;
-    std::size_t choice_index = 0;
-    for (std::size_t n = 0; n < problem.tasks.size(); ++n) {
-      if (task_taken[n]) continue;
-      const FreeTaskView& task = problem.tasks[n];
-      for (const Cell s : problem.cell_sets[static_cast<std::size_t>(task.start_set)]) {
-        if (used.count(s)) continue;
+    TaskGroup* chosen_group = nullptr;
+    for (TaskGroup& g : groups) {
+      while (g.next < g.tasks.size() && task_taken[g.tasks[g.next]]) ++g.next;
+      if (g.next == g.tasks.size()) continue;
+      const std::size_t n = g.tasks[g.next];
+      for (std::size_t si = 0; si < g.starts->size(); ++si) {
+        const Cell s = (*g.starts)[si];
+        if (used[static_cast<std::size_t>(s)]) continue;
         const int to_start = dist(robot.cell, s);
-        if (to_start >= best) continue;
-        for (const Cell d : problem.cell_sets[static_cast<std::size_t>(task.destination_set)]) {
-          if (d == s || used.count(d)) continue;
-          const int cost = to_start + dist(s, d);
-          if (cost < best) {
-            best = cost;
-            choice = {task.id, s, d};
-            choice_index = n;
-          }
+        // Every destination is another cell, so the cost exceeds to_start.
+        if (to_start >= std::get<0>(best)) continue;
+        const auto [d, to_destination] = cheapest(g, si);
+        if (d == kNoCell) continue;
+        const std::tuple<int, std::size_t, std::size_t> key{to_start + to_destination, n, si};
+        if (key < best) {
+          best = key;
+          choice = {problem.tasks[n].id, s, d};
+          chosen_group = &g;
         }
       }
     }
-    if (choice.task == kNoTask) continue;
-    task_taken[choice_index] = 1;
-    used.insert(choice.start);
-    used.insert(choice.destination);
+    if (!chosen_group) continue;
+    task_taken[std::get<1>(best)] = 1;
+    used[static_cast<std::size_t>(choice.start)] = 1;
+    used[static_cast<std::size_t>(choice.destination)] = 1;
     out.sequences[r].push_back(choice);
   }
   out.seconds = clock.seconds();
