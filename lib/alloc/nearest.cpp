@@ -60,7 +60,9 @@ Allocation allocate_nearest(const AllocationProblem& problem) {
     c = {kNoCell, std::numeric_limits<int>::max()};
     for (const Cell d : *g.destinations) {
       if (d == s || used[static_cast<std::size_t>(d)]) continue;
-      const int cost = dist(s, d);
+      // d(d, s) = d(s, d) on the undirected grid, and reading the row of s needs one row per
+      // start rather than one per destination (every empty storage cell for inbound tasks).
+      const int cost = dist(d, s);
       if (cost < c.second) c = {d, cost};
     }
     return c;
