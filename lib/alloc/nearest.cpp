@@ -1,5 +1,7 @@
 #include "alloc/nearest.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <tuple>
@@ -12,6 +14,8 @@ namespace {
 // The tasks of one (start set, destination set) pair: they cost a robot the same, so only the
 // first untaken one (in task order) can be its choice, and each start's cheapest destination is
 // shared by all of them.
+constexpr int kNone = -1;
+
 struct TaskGroup {
   const std::vector<Cell>* starts = nullptr;
   const std::vector<Cell>* destinations = nullptr;
@@ -19,7 +23,8 @@ struct TaskGroup {
   std::size_t next = 0;            // first possibly untaken entry of `tasks`
   // Per start: the first destination (in set order) nearest to it among the unused cells, and
   // its distance; kNoCell until computed. Valid while that destination is unused: removing other
-  // cells can neither lower the minimum nor put an equal one before it.
+  // cells can neither lower the minimum nor put an equal one before it. {kNoCell, kNone}: no
+  // destination is left for that start.
   std::vector<std::pair<Cell, int>> cheapest;
 };
 
@@ -56,6 +61,8 @@ Allocation allocate_nearest(const AllocationProblem& problem) {
   auto cheapest = [&](TaskGroup& g, std::size_t si) -> std::pair<Cell, int> {
     auto& c = g.cheapest[si];
     if (c.first != kNoCell && !used[static_cast<std::size_t>(c.first)]) return c;
+    // No destination left stays so: cells are only ever taken (e.g. every station in use).
+    if (c.first == kNoCell && c.second == kNone) return c;
     const Cell s = (*g.starts)[si];
     c = {kNoCell, std::numeric_limits<int>::max()};
     for (const Cell d : *g.destinations) {
@@ -65,24 +72,53 @@ Allocation allocate_nearest(const AllocationProblem& problem) {
       const int cost = dist(d, s);
       if (cost < c.second) c = {d, cost};
     }
+    if (c.first == kNoCell) c.second = kNone;
     return c;
   };
 
-  for (std::size_t r = 0; r < problem.robots.size(); ++r) {
-    const RobotView& robot = problem.robots[r];
-    if (robot.committed_task != kNoTask || problem.beta < 1) continue;
+  // d(robot, s) for every idle robot and every group's start, filled one start (one distance
+  // row) at a time for a block of robots: reading a row for many robots in a row stays in cache,
+  // where robot after robot over thousands of rows would miss on nearly every lookup.
+  std::vector<std::size_t> idle, offset;
+  for (std::size_t r = 0; r < problem.robots.size(); ++r)
+    if (problem.robots[r].committed_task == kNoTask && problem.beta >= 1) idle.push_back(r);
+  std::size_t starts_total = 0;
+  for (const TaskGroup& g : groups) {
+    offset.push_back(starts_total);
+    starts_total += g.starts->size();
+  }
+  const std::size_t block = std::max<std::size_t>(1, (std::size_t{1} << 22) / (starts_total + 1));
+  std::vector<std::uint16_t> to_start_of;  // [start j][robot k of the block]
+  std::size_t block_begin = 0;
+
+  for (std::size_t k = 0; k < idle.size(); ++k) {
+    const std::size_t r = idle[k];
+    if (k % block == 0) {
+      block_begin = k;
+      const std::size_t end = std::min(idle.size(), k + block), width = end - k;
+      to_start_of.assign(starts_total * width, 0);
+      for (std::size_t gi = 0; gi < groups.size(); ++gi)
+        for (std::size_t si = 0; si < groups[gi].starts->size(); ++si) {
+          const Cell s = (*groups[gi].starts)[si];
+          std::uint16_t* row = &to_start_of[(offset[gi] + si) * width];
+          for (std::size_t q = k; q < end; ++q)
+            row[q - k] = static_cast<std::uint16_t>(dist(problem.robots[idle[q]].cell, s));
+        }
+    }
+    const std::size_t width = std::min(idle.size(), block_begin + block) - block_begin;
     // Best (cost, task index, start index) so far, and its assignment.
     std::tuple<int, std::size_t, std::size_t> best{std::numeric_limits<int>::max(), 0, 0};
     Assignment choice;
     TaskGroup* chosen_group = nullptr;
-    for (TaskGroup& g : groups) {
+    for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+      TaskGroup& g = groups[gi];
       while (g.next < g.tasks.size() && task_taken[g.tasks[g.next]]) ++g.next;
       if (g.next == g.tasks.size()) continue;
       const std::size_t n = g.tasks[g.next];
       for (std::size_t si = 0; si < g.starts->size(); ++si) {
         const Cell s = (*g.starts)[si];
         if (used[static_cast<std::size_t>(s)]) continue;
-        const int to_start = dist(robot.cell, s);
+        const int to_start = to_start_of[(offset[gi] + si) * width + (k - block_begin)];
         // Every destination is another cell, so the cost exceeds to_start.
         if (to_start >= std::get<0>(best)) continue;
         const auto [d, to_destination] = cheapest(g, si);
