@@ -78,6 +78,13 @@ nlohmann::json run_entry(const RunSpec& spec, const std::string& planner, const 
       {"throughput_series",
        {{"window_ticks", m.window_ticks}, {"per_min", m.throughput_series_per_min()}}},
       {"wall_time_s", m.wall_time_s},
+      {"phase_time_s",
+       {{"release", m.phase_time_s.release},
+        {"allocate", m.phase_time_s.allocate},
+        {"plan", m.phase_time_s.plan},
+        {"move", m.phase_time_s.move},
+        {"validate", m.phase_time_s.validate},
+        {"serve", m.phase_time_s.serve}}},
   };
   // What explains the throughput (issue 14; docs/RESULTS_SCHEMA.md).
   j["utilization"] = {{"moving_loaded", m.share(m.robot_ticks_moving_loaded)},
@@ -202,6 +209,7 @@ nlohmann::json without_timings(const nlohmann::json& doc) {
     r.erase("alloc_time_s");
     r.erase("plan_time_s");
     r.erase("wall_time_s");
+    r.erase("phase_time_s");
   };
   if (out.contains("runs"))
     for (auto& r : out["runs"]) strip_run(r);

@@ -1,6 +1,7 @@
 // Every path planner of the project, registered explicitly (DESIGN.md §3).
 #include "mapf/ecbs_planner.hpp"
 #include "mapf/pbs_planner.hpp"
+#include "mapf/pibt_planner.hpp"
 #include "mapf/planner.hpp"
 #include "mapf/pp_planner.hpp"
 
@@ -10,6 +11,7 @@ void register_builtin_planners(PlannerRegistry& registry) {
   register_pbs_planner(registry);
   register_pp_planner(registry);
   register_ecbs_planner(registry);
+  register_pibt_planner(registry);
 }
 
 }  // namespace m2m

@@ -23,6 +23,12 @@ class RunningStats {
   double mean_ = 0.0, m2_ = 0.0, max_ = 0.0;
 };
 
+// Wall time of each phase of a tick, summed over the run (issue 12): releasing tasks, allocating,
+// planning, moving (building the joint step), validating it, and serving picks and drops.
+struct PhaseTimes {
+  double release = 0.0, allocate = 0.0, plan = 0.0, move = 0.0, validate = 0.0, serve = 0.0;
+};
+
 struct RunMetrics {
   std::int64_t ticks = 0;
   std::int64_t tasks_released = 0;
@@ -36,6 +42,7 @@ struct RunMetrics {
   int window_ticks = 600;
   std::vector<std::int64_t> completed_per_window;
   double wall_time_s = 0.0;
+  PhaseTimes phase_time_s;
 
   // Robot-ticks by state, one per robot per executed tick (they sum to ticks * robots). A robot is
   // busy while it has a committed task; "moving" means its cell changed in that tick.
