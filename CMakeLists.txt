@@ -20,6 +20,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)  # replay segments (lib/replay/replay_format.cpp)
 if(TARGET yaml-cpp::yaml-cpp)
   set(M2M_YAML yaml-cpp::yaml-cpp)
 else()
@@ -69,7 +70,8 @@ target_include_directories(m2m PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 # nanoflann's header warns under g++ 12 -O3; it is a SYSTEM include (DESIGN.md §5).
 get_target_property(NANOFLANN_INC nanoflann::nanoflann INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(m2m SYSTEM PUBLIC ${NANOFLANN_INC})
-target_link_libraries(m2m PUBLIC Eigen3::Eigen ${M2M_YAML} nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(m2m PUBLIC Eigen3::Eigen ${M2M_YAML} nlohmann_json::nlohmann_json Threads::Threads
+                      ZLIB::ZLIB)
 
 # The experiment runner (config -> sweep -> runs -> results) is a library of its own so that tests
 # link it; the `m2m` command is experiments/main.cpp on top.

@@ -76,7 +76,8 @@ int run_replay_command(const std::string& file, const std::string& out_path, std
     std::ofstream out(out_path, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(out_path + ": cannot write the page");
     const std::string name = file.substr(file.find_last_of('/') + 1);
-    out << viewer_page(bytes, name);
+    // The page holds the replay with stored segments: the browser needs no inflater.
+    out << viewer_page(encode_replay(replay, false), name);
     if (!out.flush()) throw InputError(out_path + ": cannot write the page");
     std::cerr << "wrote " << out_path << " (" << frames << " ticks, " << replay.info.robots
               << " robots)\n";

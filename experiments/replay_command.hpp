@@ -9,7 +9,8 @@
 
 namespace m2m {
 
-// The page for a replay's bytes (which must decode; the page does not check them again).
+// The page for a replay's bytes with stored segments (encode_replay(replay, false)): the page reads
+// them without checking them again and without an inflater.
 std::string viewer_page(const std::string& replay_bytes, const std::string& title);
 
 std::string base64(const std::string& bytes);

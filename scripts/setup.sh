@@ -10,6 +10,7 @@ packages=(
   libyaml-cpp-dev                    # experiment configs
   nlohmann-json3-dev                 # results files
   libcli11-dev                       # the m2m command line
+  zlib1g-dev                         # replay files (deflated segments)
   catch2                             # tests (v2)
   libbenchmark-dev                   # micro-benchmarks
   python3                            # test helpers

@@ -126,10 +126,11 @@ fs::path temp_dir(const std::string& name) {
 }  // namespace
 
 TEST_CASE("Replay format: encode then decode gives back every frame and the header", "[replay]") {
-  for (const int keyframes : {1, 3, 64}) {
-    const Replay r = synthetic_replay(40, keyframes);
-    check_same(decode_replay(encode_replay(r), "synthetic"), r);
-  }
+  for (const int keyframes : {1, 3, 64})
+    for (const bool compress : {true, false}) {
+      const Replay r = synthetic_replay(40, keyframes);
+      check_same(decode_replay(encode_replay(r, compress), "synthetic"), r);
+    }
 }
 
 TEST_CASE("Replay format: every truncation and every corrupted byte is an InputError", "[replay]") {
@@ -196,8 +197,11 @@ TEST_CASE("A recorded run: cells and phases of every tick, inventory and counts 
     CHECK(end.committed[i] == (r.sequence.empty() ? kNoTask : r.sequence.front()));
   }
   // The page embeds the replay and needs no network.
-  const std::string page = viewer_page(recorder.finish(), "run");
-  CHECK_THAT(page, Contains(base64(recorder.finish())));
+  const std::string stored = encode_replay(replay, false);
+  CHECK(stored.size() > recorder.finish().size());
+  check_same(decode_replay(stored, "stored"), replay);
+  const std::string page = viewer_page(stored, "run");
+  CHECK_THAT(page, Contains(base64(stored)));
   CHECK_THAT(page, !Contains("http://") && !Contains("https://") && !Contains("src="));
 }
 

@@ -120,60 +120,71 @@
 
     const moveAt = [], eventFirst = [], done = [], storedAt = [], fails = [];
     const keyCells = [], keyItems = [];
-    let events = new Int32Array(1 << 16), eventCount = 0;
+    let eventBuf = new Int32Array(1 << 16), eventCount = 0;
     const goalFrames = [], goalTask = [], goalCell = [];
     for (let i = 0; i < R.robots; ++i) { goalFrames.push([0]); goalTask.push([-1]); goalCell.push([-1]); }
     let completed = 0, failures = 0;
     const packed = (R.robots + 1) >> 1;
-    for (let f = 0; ; ++f) {
+    // Segments of K frames (stored, not deflated: `m2m replay` writes the page so), each starting
+    // with a keyframe.
+    for (let f = 0; ; ) {
       const marker = bytes[p++];
       if (marker === 69) break; // 'E'
-      if (marker !== 70) fail("expected a frame");
-      moveAt.push(p);
-      p += packed;
-      const count = varint();
-      eventFirst.push(eventCount);
-      for (let e = 0; e < count; ++e) {
-        if ((eventCount + 1) * EVENT_INTS > events.length) {
-          const bigger = new Int32Array(events.length * 2);
-          bigger.set(events);
-          events = bigger;
+      if (marker !== 83) fail("expected a segment"); // 'S'
+      varint(); // first frame
+      const count = varint(), method = bytes[p++];
+      varint(); // raw size
+      const end = varint() + p;
+      if (method !== 0) fail("a deflated segment: make the page with m2m replay");
+      for (let k = 0; k < count; ++k, ++f) {
+        if (bytes[p++] !== 70) fail("expected a frame"); // 'F'
+        moveAt.push(p);
+        p += packed;
+        const events = varint();
+        eventFirst.push(eventCount);
+        for (let e = 0; e < events; ++e) {
+          if ((eventCount + 1) * EVENT_INTS > eventBuf.length) {
+            const bigger = new Int32Array(eventBuf.length * 2);
+            bigger.set(eventBuf);
+            eventBuf = bigger;
+          }
+          const o = eventCount * EVENT_INTS;
+          const type = bytes[p++];
+          eventBuf[o] = type;
+          const mask = EVENT_FIELDS[type];
+          for (let j = 0; j < 6; ++j) eventBuf[o + 1 + j] = (mask >> j) & 1 ? varint() - 1 : -1;
+          ++eventCount;
+          const cell = eventBuf[o + 3], sku = eventBuf[o + 5];
+          if (type === EV.Release && cell >= 0) items[cell] = sku;
+          else if (type === EV.Pick) {
+            if (R.kinds[cell] === 101) --stored;
+            items[cell] = -1;
+          } else if (type === EV.Drop) {
+            ++completed;
+            if (eventBuf[o + 6] === 0) { items[cell] = sku; if (R.kinds[cell] === 101) ++stored; }
+          } else if (type === EV.Commit) {
+            const r = eventBuf[o + 1];
+            goalFrames[r].push(f); goalTask[r].push(eventBuf[o + 2]); goalCell[r].push(cell);
+          } else if (type === EV.Failure) failures += eventBuf[o + 6];
         }
-        const o = eventCount * EVENT_INTS;
-        const type = bytes[p++];
-        events[o] = type;
-        const mask = EVENT_FIELDS[type];
-        for (let k = 0; k < 6; ++k) events[o + 1 + k] = (mask >> k) & 1 ? varint() - 1 : -1;
-        ++eventCount;
-        const cell = events[o + 3], sku = events[o + 5];
-        if (type === EV.Release && cell >= 0) items[cell] = sku;
-        else if (type === EV.Pick) {
-          if (R.kinds[cell] === 101) --stored;
-          items[cell] = -1;
-        } else if (type === EV.Drop) {
-          ++completed;
-          if (events[o + 6] === 0) { items[cell] = sku; if (R.kinds[cell] === 101) ++stored; }
-        } else if (type === EV.Commit) {
-          const r = events[o + 1];
-          goalFrames[r].push(f); goalTask[r].push(events[o + 2]); goalCell[r].push(cell);
-        } else if (type === EV.Failure) failures += events[o + 6];
+        done.push(completed);
+        storedAt.push(stored);
+        fails.push(failures);
+        if (k === 0) {
+          const cells = new Int32Array(R.robots);
+          for (let i = 0; i < R.robots; ++i) cells[i] = varint();
+          keyCells.push(cells);
+          keyItems.push(items.slice());
+        }
       }
-      done.push(completed);
-      storedAt.push(stored);
-      fails.push(failures);
-      if (f % R.K === 0) {
-        const cells = new Int32Array(R.robots);
-        for (let i = 0; i < R.robots; ++i) cells[i] = varint();
-        keyCells.push(cells);
-        keyItems.push(items.slice());
-        p += 4;
-      }
+      if (p !== end) fail("a segment's frames end at byte " + p + ", not " + end);
+      p = end + 4; // its checksum (m2m replay checked it)
     }
     eventFirst.push(eventCount);
     R.frames = moveAt.length;
     R.moveAt = Uint32Array.from(moveAt);
     R.eventFirst = Uint32Array.from(eventFirst);
-    R.events = events;
+    R.events = eventBuf;
     R.done = Int32Array.from(done);
     R.stored = Int32Array.from(storedAt);
     R.fails = Int32Array.from(fails);

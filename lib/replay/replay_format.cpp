@@ -1,6 +1,7 @@
 #include "replay/replay_format.hpp"
 
 #include <unistd.h>
+#include <zlib.h>
 
 #include <array>
 #include <cstring>
@@ -18,6 +19,8 @@ namespace {
 
 constexpr char kFrameMarker = 'F';
 constexpr char kTrailerMarker = 'E';
+constexpr char kSegmentMarker = 'S';
+constexpr std::int64_t kMaxSegmentBytes = std::int64_t{1} << 28;
 constexpr std::uint64_t kMaxRobots = 1'000'000;
 constexpr std::uint64_t kMaxSkus = 1'000'000;
 constexpr std::uint64_t kMaxReplayBytes = std::uint64_t{1} << 30;
@@ -118,6 +121,10 @@ class Reader {
     pos_ += n;
     return s;
   }
+  void checksum(std::size_t from) {
+    segment_start_ = from;
+    checksum();
+  }
   void checksum() {
     const std::size_t end = pos_;
     const std::uint32_t want = fnv1a(bytes_.substr(segment_start_, end - segment_start_));
@@ -196,8 +203,9 @@ ReplayInfo read_header(Reader& in, const std::string& name) {
 
 }  // namespace
 
-ReplayWriter::ReplayWriter(const ReplayInfo& info)
-    : width_(info.grid.width),
+ReplayWriter::ReplayWriter(const ReplayInfo& info, bool compress)
+    : compress_(compress),
+      width_(info.grid.width),
       size_(info.grid.size()),
       robots_(info.robots),
       keyframe_interval_(info.keyframe_interval) {
@@ -234,35 +242,62 @@ void ReplayWriter::add_frame(const std::vector<Cell>& cells, const std::vector<R
   const auto n = static_cast<std::size_t>(robots_);
   if (finished_ || cells.size() != n || phases.size() != n)
     throw std::invalid_argument("replay: a frame needs one cell and one phase per robot");
-  out_.push_back(kFrameMarker);
-  const std::size_t packed = out_.size();
-  out_.append((n + 1) / 2, '\0');
+  if (frames_ % keyframe_interval_ == 0) flush_segment();
+  std::string& out = segment_;
+  out.push_back(kFrameMarker);
+  const std::size_t packed = out.size();
+  out.append((n + 1) / 2, '\0');
   for (std::size_t i = 0; i < n; ++i) {
     const int move = frames_ == 0 ? 0 : move_code(previous_[i], cells[i], width_);
     if (move < 0 || cells[i] < 0 || cells[i] >= size_)
       throw std::invalid_argument("replay: robot " + std::to_string(i) + " jumps from cell " +
                                   std::to_string(previous_[i]) + " to " + std::to_string(cells[i]));
     const int code = static_cast<int>(phases[i]) * 5 + move;
-    out_[packed + i / 2] = static_cast<char>(out_[packed + i / 2] | (code << (4 * (i % 2))));
+    out[packed + i / 2] = static_cast<char>(out[packed + i / 2] | (code << (4 * (i % 2))));
   }
-  put_varint(out_, events.size());
+  put_varint(out, events.size());
   for (ReplayEvent e : events) {
     const auto type = static_cast<std::uint8_t>(e.type);
-    out_.push_back(static_cast<char>(type));
+    out.push_back(static_cast<char>(type));
     for (int k = 0; k < 6; ++k)
-      if (kEventFields[type] >> k & 1)
-        put_varint(out_, static_cast<std::uint64_t>(field(e, k) + 1));
+      if (kEventFields[type] >> k & 1) put_varint(out, static_cast<std::uint64_t>(field(e, k) + 1));
   }
-  if (frames_ % keyframe_interval_ == 0) {
-    for (const Cell c : cells) put_varint(out_, static_cast<std::uint64_t>(c));
-    checksum();
-  }
+  // The first frame of a segment is its keyframe.
+  if (frames_ % keyframe_interval_ == 0)
+    for (const Cell c : cells) put_varint(out, static_cast<std::uint64_t>(c));
   previous_ = cells;
   ++frames_;
 }
 
+void ReplayWriter::flush_segment() {
+  if (segment_.empty()) return;
+  out_.push_back(kSegmentMarker);
+  put_varint(out_, static_cast<std::uint64_t>(segment_first_));
+  put_varint(out_, static_cast<std::uint64_t>(frames_ - segment_first_));
+  std::string stored;
+  if (compress_) {
+    uLongf size = compressBound(segment_.size());
+    stored.resize(size);
+    if (compress2(reinterpret_cast<Bytef*>(stored.data()), &size,
+                  reinterpret_cast<const Bytef*>(segment_.data()), segment_.size(),
+                  Z_DEFAULT_COMPRESSION) != Z_OK)
+      throw std::runtime_error("replay: zlib could not compress a segment");
+    stored.resize(size);
+  }
+  out_.push_back(compress_ ? 1 : 0);
+  put_varint(out_, segment_.size());
+  const std::string& payload = compress_ ? stored : segment_;
+  put_varint(out_, payload.size());
+  out_ += payload;
+  put_u32(out_, fnv1a(payload));
+  segment_.clear();
+  segment_first_ = frames_;
+  segment_start_ = out_.size();
+}
+
 std::string ReplayWriter::finish() {
   if (!finished_) {
+    flush_segment();
     out_.push_back(kTrailerMarker);
     put_varint(out_, static_cast<std::uint64_t>(frames_));
     checksum();
@@ -271,40 +306,27 @@ std::string ReplayWriter::finish() {
   return out_;
 }
 
-std::string encode_replay(const Replay& replay) {
-  ReplayWriter w(replay.info);
+std::string encode_replay(const Replay& replay, bool compress) {
+  ReplayWriter w(replay.info, compress);
   for (const ReplayFrame& f : replay.frames) w.add_frame(f.cells, f.phases, f.events);
   return w.finish();
 }
 
-Replay decode_replay(std::string_view bytes, const std::string& name) {
-  Reader in(bytes, name);
-  Replay replay;
-  replay.info = read_header(in, name);
-  const ReplayInfo& info = replay.info;
+namespace {
+
+// The frames of one segment: `raw` holds `count` frame records from frame `first`, the first with
+// its keyframe. `cells` carries the robots' cells from frame to frame.
+void read_frames(Reader& in, const ReplayInfo& info, std::int64_t first, std::int64_t count,
+                 std::vector<Cell>& cells, std::vector<ReplayFrame>& frames) {
   const Grid& g = info.grid;
   const auto n = static_cast<std::size_t>(info.robots);
-  std::vector<Cell> cells(n, kNoCell);
-  for (std::int64_t tick = 0;; ++tick) {
+  for (std::int64_t tick = first; tick < first + count; ++tick) {
     in.set_tick(tick);
     const std::uint8_t marker = in.byte("a frame marker");
-    if (marker == kTrailerMarker) {
-      if (tick == 0) in.fail("the replay has no frames");
-      const std::size_t at = in.pos();
-      const auto count = static_cast<std::int64_t>(in.varint("the trailer"));
-      if (count != tick)
-        in.fail_at(at, "the trailer counts " + std::to_string(count) + " frames, the file holds " +
-                           std::to_string(tick));
-      in.checksum();
-      if (in.pos() != in.size())
-        in.fail(std::to_string(in.size() - in.pos()) + " bytes follow the trailer");
-      return replay;
-    }
     if (marker != kFrameMarker) {
       std::ostringstream hex;
       hex << std::hex << int{marker};
-      in.fail_at(in.pos() - 1,
-                 "expected a frame ('F') or the trailer ('E'), found byte 0x" + hex.str());
+      in.fail_at(in.pos() - 1, "expected a frame ('F'), found byte 0x" + hex.str());
     }
     ReplayFrame frame;
     const std::size_t packed = in.pos();
@@ -328,9 +350,9 @@ Replay decode_replay(std::string_view bytes, const std::string& name) {
                            std::to_string(col) + ") off the map or into an obstacle");
       cells[i] = g.at(nr, nc);
     }
-    const auto count =
+    const auto events =
         in.ranged("the event count", 0, static_cast<std::int64_t>(in.size() - in.pos()));
-    for (std::int64_t k = 0; k < count; ++k) {
+    for (std::int64_t k = 0; k < events; ++k) {
       const std::size_t at = in.pos();
       const std::uint8_t type = in.byte("an event");
       if (type < 1 || type > kLastEventType)
@@ -339,17 +361,16 @@ Replay decode_replay(std::string_view bytes, const std::string& name) {
       e.type = static_cast<ReplayEventType>(type);
       const std::int64_t size = g.size(), robots = info.robots, skus = info.skus;
       const std::int64_t lo[] = {0, -1, -1, -1, -1, 0};
-      const std::int64_t hi[] = {robots - 1, 1LL << 40, size - 1, size - 1, skus - 1, 1LL << 40};
+      const std::int64_t hi[] = {robots - 1, INT32_MAX, size - 1, size - 1, skus - 1, INT32_MAX};
       static const char* const names[] = {"an event's robot", "an event's task",
                                           "an event's cell",  "an event's second cell",
                                           "an event's SKU",   "an event's value"};
       for (int f = 0; f < 6; ++f)
         if (kEventFields[type] >> f & 1)
-          field(e, f) = static_cast<int>(
-              in.ranged(names[f], lo[f], hi[f] > INT32_MAX ? INT32_MAX : hi[f], 1));
+          field(e, f) = static_cast<int>(in.ranged(names[f], lo[f], hi[f], 1));
       frame.events.push_back(e);
     }
-    if (tick % info.keyframe_interval == 0) {
+    if (tick == first) {
       for (std::size_t i = 0; i < n; ++i) {
         const std::size_t at = in.pos();
         const auto c = static_cast<Cell>(in.ranged("a keyframe cell", 0, g.size() - 1));
@@ -359,10 +380,75 @@ Replay decode_replay(std::string_view bytes, const std::string& name) {
                              std::to_string(c) + ", its moves on " + std::to_string(cells[i]));
         cells[i] = c;
       }
-      in.checksum();
     }
     frame.cells = cells;
-    replay.frames.push_back(std::move(frame));
+    frames.push_back(std::move(frame));
+  }
+  if (in.pos() != in.size()) in.fail("the segment holds bytes after its last frame");
+}
+
+}  // namespace
+
+Replay decode_replay(std::string_view bytes, const std::string& name) {
+  Reader in(bytes, name);
+  Replay replay;
+  replay.info = read_header(in, name);
+  const ReplayInfo& info = replay.info;
+  std::vector<Cell> cells(static_cast<std::size_t>(info.robots), kNoCell);
+  for (std::int64_t tick = 0;;) {
+    in.set_tick(tick);
+    const std::size_t start = in.pos();
+    const std::uint8_t marker = in.byte("a segment marker");
+    if (marker == kTrailerMarker) {
+      if (tick == 0) in.fail("the replay has no frames");
+      const std::size_t at = in.pos();
+      const auto count = static_cast<std::int64_t>(in.varint("the trailer"));
+      if (count != tick)
+        in.fail_at(at, "the trailer counts " + std::to_string(count) + " frames, the file holds " +
+                           std::to_string(tick));
+      in.checksum(start);
+      if (in.pos() != in.size())
+        in.fail(std::to_string(in.size() - in.pos()) + " bytes follow the trailer");
+      return replay;
+    }
+    if (marker != kSegmentMarker) {
+      std::ostringstream hex;
+      hex << std::hex << int{marker};
+      in.fail_at(start, "expected a segment ('S') or the trailer ('E'), found byte 0x" + hex.str());
+    }
+    const std::size_t at = in.pos();
+    if (in.ranged("a segment's first frame", 0, INT64_MAX / 2) != tick)
+      in.fail_at(at, "the segment does not start at frame " + std::to_string(tick));
+    const auto count = in.ranged("a segment's frame count", 1, info.keyframe_interval);
+    const std::uint8_t method = in.byte("a segment's method");
+    if (method > 1) in.fail("unknown segment method " + std::to_string(method));
+    const auto raw_size =
+        static_cast<std::size_t>(in.ranged("a segment's size", 1, kMaxSegmentBytes));
+    const auto stored_size =
+        static_cast<std::size_t>(in.ranged("a segment's stored size", 0, kMaxSegmentBytes));
+    const std::string_view payload = in.take(stored_size, "a segment");
+    const std::size_t end = in.pos();
+    if (in.u32("a segment's checksum") != fnv1a(payload))
+      in.fail_at(start, "checksum mismatch: the segment of ticks " + std::to_string(tick) + " to " +
+                            std::to_string(tick + count - 1) + " (bytes " + std::to_string(start) +
+                            " to " + std::to_string(end) + ") is corrupted");
+    std::string raw;
+    if (method == 1) {
+      raw.resize(raw_size);
+      uLongf size = raw_size;
+      if (uncompress(reinterpret_cast<Bytef*>(raw.data()), &size,
+                     reinterpret_cast<const Bytef*>(payload.data()), payload.size()) != Z_OK ||
+          size != raw_size)
+        in.fail_at(start, "the segment of ticks " + std::to_string(tick) + " to " +
+                              std::to_string(tick + count - 1) + " does not inflate to " +
+                              std::to_string(raw_size) + " bytes");
+    } else if (payload.size() != raw_size) {
+      in.fail_at(start, "a stored segment's sizes differ");
+    }
+    const std::string segment_name = name + ": segment at byte " + std::to_string(start);
+    Reader frames(method == 1 ? std::string_view(raw) : payload, segment_name);
+    read_frames(frames, info, tick, count, cells, replay.frames);
+    tick += count;
   }
 }
 

@@ -6,10 +6,12 @@
 // f >= 1 the robots' cells after step f-1's move and the events of step f-1 (the simulation's tick
 // f-1: releases, assignment changes, commits, picks, drops, planner failures). Each robot costs one
 // 4-bit code per frame, phase * 5 + move (phase: idle, to pickup, carrying; move: wait, N, E, S,
-// W), so 40 robots x 28,800 ticks take about 0.6 MB. Every `keyframe_interval` frames (and at
-// frame 0) the robots' cells are written in full, followed by a checksum (FNV-1a, 32 bits) of the
-// bytes since the previous checksum: a reader can start at any keyframe (fast scrubbing), and a
-// corrupted byte is located to one segment of frames.
+// W), so 40 robots x 28,800 ticks take about 0.6 MB. Frames come in segments of
+// `keyframe_interval` frames; a segment's first frame also holds every robot's cell (a keyframe),
+// so a reader can start at any segment (fast scrubbing). Each segment is zlib-deflated (the
+// events, mostly the allocator's reassignments, compress about 3:1) and followed by a checksum
+// (FNV-1a, 32 bits) of its stored bytes, so a corrupted byte is located to one segment of ticks.
+// The viewer page embeds the same format with stored (not deflated) segments.
 //
 // Inventory changes are not stored separately: the initial items are in the header, and every
 // change is an event that names its cell and SKU (an inbound release puts an item on its station,
@@ -87,7 +89,9 @@ struct Replay {
 // at most one cell per frame (std::invalid_argument otherwise: a recorder bug, not bad input).
 class ReplayWriter {
  public:
-  explicit ReplayWriter(const ReplayInfo& info);
+  // compress: zlib-deflate each segment (files); false stores them as they are (the viewer page,
+  // which then needs no inflater).
+  explicit ReplayWriter(const ReplayInfo& info, bool compress = true);
   void add_frame(const std::vector<Cell>& cells, const std::vector<RobotPhase>& phases,
                  const std::vector<ReplayEvent>& events);
   std::int64_t frames() const { return frames_; }
@@ -96,16 +100,18 @@ class ReplayWriter {
 
  private:
   void checksum();
+  void flush_segment();
 
+  bool compress_;
   int width_, size_, robots_, keyframe_interval_;
-  std::string out_;
+  std::string out_, segment_;  // the file so far; the current segment's frames
   std::size_t segment_start_ = 0;
-  std::int64_t frames_ = 0;
+  std::int64_t frames_ = 0, segment_first_ = 0;
   std::vector<Cell> previous_;
   bool finished_ = false;
 };
 
-std::string encode_replay(const Replay& replay);
+std::string encode_replay(const Replay& replay, bool compress = true);
 
 // Reads and checks a whole file: magic, version (a newer one is an InputError naming both), the
 // map, every field's range, every move (onto a passable cell of the map), the keyframes against
