@@ -5,10 +5,11 @@
 // robot takes; so no vertex or swap conflict) and cycle through idle -> to pickup -> carrying with
 // phases of 20 to 80 ticks, writing at each change the events the run recorder writes (release,
 // assign and commit; pick and commit; drop and commit; a task moves an item between storage cells)
-// (storage 60% full, so that every robot can hold a task) plus a reassignment per robot per tick
-// with probability 0.05 (the 40-robot M2M demo run has fewer; docs/VIEWER.md). Reports the file
-// size (counter "bytes") and the time to encode and to decode (with every check) the file.
-// M2M_REPLAY_SAMPLE=PATH also writes the replay there (docs/VIEWER.md's frame-time measurement).
+// (storage half full, so that every robot can hold an item and an empty cell) plus a reassignment
+// per robot per tick with probability 0.6 (as many as the 40-robot M2M demo run has;
+// docs/VIEWER.md). Reports the file size (counter "bytes") and the time to encode and to decode
+// (with every check) the file. M2M_REPLAY_SAMPLE=PATH also writes the replay there
+// (docs/VIEWER.md's frame-time measurement).
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -35,7 +36,7 @@ Replay synthetic_fleet(int robots, int ticks) {
                  {"method", "synthetic"},
                  {"planner", "random walk"},
                  {"seed", 1},
-                 {"density", 0.6},
+                 {"density", 0.5},
                  {"agents", robots}};
   Rng rng(1);
   std::vector<Cell> endpoints(g.storage);
@@ -45,7 +46,7 @@ Replay synthetic_fleet(int robots, int ticks) {
         uniform_int(rng, 0, static_cast<std::int64_t>(v.size()) - 1))];
   };
   for (const Cell c : g.storage)
-    if (uniform_real(rng) < 0.6)
+    if (uniform_real(rng) < 0.5)
       r.info.initial_items.emplace_back(c, static_cast<int>(uniform_int(rng, 0, 29)));
   std::vector<Cell> free_cells;
   for (Cell c = 0; c < g.size(); ++c)
@@ -107,7 +108,7 @@ Replay synthetic_fleet(int robots, int ticks) {
           }
           const Cell goal = phase == 1 ? a[u] : phase == 2 ? b[u] : kNoCell;
           f.events.push_back({T::Commit, i, phase ? job[u] : -1, goal, kNoCell, -1, 0});
-        } else if (uniform_real(rng) < 0.05) {
+        } else if (uniform_real(rng) < 0.6) {
           f.events.push_back(
               {ReplayEventType::Assign, i, job[u], pick(endpoints), pick(endpoints), -1, 0});
         }

@@ -8,6 +8,7 @@
 // Showing frame t then starts from keyframe floor(t / K) and applies at most K - 1 frames of
 // 4-bit move codes, so scrubbing to any tick costs the same at tick 10 and at tick 28,800.
 //
+// URL: #t=TICK opens at a tick, #robot=N selects a robot (its goal drawn), e.g. #t=100&robot=3.
 // Test hook: window.m2mViewer = {ready, frames, robots, seek(t), tick(), robotCells(t),
 // robotPhases(t), itemsAt(t), layout(), colors}. With #test=1 in the URL the page writes the
 // shown tick, the layout and the colors as JSON into the element with id m2m-test; with #bench=N
@@ -240,6 +241,7 @@
   }
 
   // ---- The page ----
+  const loadStart = performance.now();
   let R;
   try {
     R = parse(base64Bytes(document.getElementById("m2m-data").textContent));
@@ -590,7 +592,9 @@
   resize();
   fit();
   const start = hashParams();
+  if (start.robot !== undefined) pinned = Math.max(-1, Math.min(R.robots - 1, Number(start.robot) | 0));
   seek(start.t || 0);
+  const loadMs = performance.now() - loadStart;
   window.m2mViewer.ready = true;
 
   if (start.bench) {
@@ -608,7 +612,7 @@
     times.sort((a, b) => a - b);
     const mean = times.reduce((a, b) => a + b, 0) / n;
     document.getElementById("m2m-bench").textContent = JSON.stringify({
-      frames: n, robots: R.robots, mean_ms: mean, median_ms: times[n >> 1],
+      frames: n, robots: R.robots, load_ms: loadMs, mean_ms: mean, median_ms: times[n >> 1],
       p95_ms: times[Math.min(n - 1, Math.floor(n * 0.95))], max_ms: times[n - 1],
     });
     seek(from);
