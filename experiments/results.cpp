@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "util/atomic_file.hpp"
 #include "util/input_error.hpp"
 
 namespace m2m {
@@ -148,18 +149,7 @@ nlohmann::json read_results(const std::string& path) {
 }
 
 void write_json_atomic(const std::string& path, const nlohmann::json& doc) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  const fs::path tmp = target.string() + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << doc.dump(2) << "\n";
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, target);
+  write_file_atomic(path, doc.dump(2) + "\n");
 }
 
 nlohmann::json without_timings(const nlohmann::json& doc) {

@@ -123,6 +123,14 @@ TEST_CASE("Replays: bad files and an unwritable --record exit with code 2", "[cl
   CHECK(unwritable.code == 2);
   CHECK_THAT(unwritable.err, Contains("/proc/m2m_replays"));
   CHECK_FALSE(fs::exists(never));
-  for (const fs::path& p : {cfg, cut, bad, future}) fs::remove(p);
+  // m2m plan --replay: a one-shot plan the same page plays.
+  const fs::path scen = write_temp("two.scen",
+                                   "version 1\n0\trestricted.map\t50\t27\t2\t17\t40\t17\t38\n"
+                                   "0\trestricted.map\t50\t27\t40\t18\t2\t18\t38\n");
+  const fs::path plan = dir / "plan.m2mr";
+  CHECK(run_cli("plan restricted '" + scen.string() + "' --replay '" + plan.string() + "'").code ==
+        0);
+  CHECK(run_cli("replay '" + plan.string() + "' --at 38 -o '" + page.string() + "'").code == 0);
+  for (const fs::path& p : {cfg, cut, bad, future, scen}) fs::remove(p);
   fs::remove_all(dir);
 }

@@ -8,7 +8,9 @@
 // Showing frame t then starts from keyframe floor(t / K) and applies at most K - 1 frames of
 // 4-bit move codes, so scrubbing to any tick costs the same at tick 10 and at tick 28,800.
 //
-// URL: #t=TICK opens at a tick, #robot=N selects a robot (its goal drawn), e.g. #t=100&robot=3.
+// URL: #t=TICK opens at a tick, #robot=N selects a robot (its goal drawn), #play=1 starts playing,
+// #speed=S sets the speed (ticks per second, 1 to 1000), e.g. #t=100&robot=3&play=1&speed=100.
+// In test mode the shown tick is also written into the element with id m2m-played.
 // Test hook: window.m2mViewer = {ready, frames, robots, seek(t), tick(), robotCells(t),
 // robotPhases(t), itemsAt(t), layout(), colors}. With #test=1 in the URL the page writes the
 // shown tick, the layout and the colors as JSON into the element with id m2m-test; with #bench=N
@@ -463,9 +465,11 @@
     fg.fillRect(now * FW - 0.5, 0, 1, FH);
   }
 
+  const playedSink = document.getElementById("m2m-played");
   function seek(t) {
     tick = Math.max(0, Math.min(R.frames - 1, Math.floor(Number(t) || 0)));
     draw();
+    if (testMode) playedSink.textContent = String(tick);
   }
   function setPlaying(on) {
     playing = on && tick < R.frames - 1;
@@ -596,6 +600,11 @@
   seek(start.t || 0);
   const loadMs = performance.now() - loadStart;
   window.m2mViewer.ready = true;
+  if (start.speed) {
+    speed = Math.max(1, Math.min(1000, Number(start.speed) || 10));
+    speedSelect.value = String(speed);
+  }
+  if (start.play === "1") setPlaying(true);
 
   if (start.bench) {
     // Frame time: N frames of consecutive ticks, each ended by a 1-pixel read-back so that the

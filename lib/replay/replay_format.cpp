@@ -1,6 +1,5 @@
 #include "replay/replay_format.hpp"
 
-#include <unistd.h>
 #include <zlib.h>
 
 #include <array>
@@ -11,6 +10,7 @@
 #include <stdexcept>
 
 #include "grid/map_io.hpp"
+#include "util/atomic_file.hpp"
 #include "util/input_error.hpp"
 
 namespace m2m {
@@ -470,17 +470,7 @@ Replay read_replay_file(const std::string& path) {
 }
 
 void write_replay_file(const std::string& path, const std::string& bytes) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  const fs::path tmp = target.string() + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, target);
+  write_file_atomic(path, bytes);
 }
 
 }  // namespace m2m

@@ -5,7 +5,8 @@
 # PAGE.html#t=TICK in headless Chromium twice (a screenshot, and --dump-dom with the page's test
 # record), and checks with check_pixels.py: robot colours at the cells the replay holds for that
 # tick, station and storage colours and item colours where the map has them, the same decoded cells
-# as the C++ reader's, and no script errors (the page's error sink and Chromium's console log).
+# as the C++ reader's, no script errors (the page's error sink and Chromium's console log), and
+# that playback started from the URL (#play=1) moves on.
 # Exit: 0 pass, 1 fail, 77 Chromium unavailable (ctest's SKIP_RETURN_CODE).
 set -euo pipefail
 
@@ -59,6 +60,13 @@ chrome --enable-logging=stderr --v=0 --screenshot="$tmp/shot.png" \
 [[ -s shot.png ]] || fail "chromium wrote no screenshot"
 chrome --enable-logging=stderr --v=0 --dump-dom "file://$tmp/page.html#t=$tick&test=1" \
   >dom.html 2>>console.log || fail "chromium --dump-dom failed: $(tail -n 3 console.log)"
+# Playback: started from the URL, it must have moved on within a few seconds of virtual time.
+chrome --enable-logging=stderr --v=0 --virtual-time-budget=3000 --dump-dom \
+  "file://$tmp/page.html#t=0&test=1&play=1&speed=100" >played.html 2>>console.log ||
+  fail "chromium --dump-dom (playing) failed: $(tail -n 3 console.log)"
+played="$(sed -n 's/.*<pre id="m2m-played">\([0-9]*\)<.*/\1/p' played.html)"
+[[ -n "$played" && "$played" -gt 0 ]] || fail "the page did not play (shown tick '${played}')"
+say "played from tick 0 to tick $played"
 # Chromium logs the page's console messages and uncaught exceptions as CONSOLE lines.
 if grep -E 'CONSOLE.*(Uncaught|[Ee]rror)|Uncaught ' console.log; then
   fail "JavaScript errors on the console"
