@@ -205,12 +205,14 @@ TEST_CASE("A recorded run: cells and phases of every tick, inventory and counts 
   CHECK_THAT(page, !Contains("http://") && !Contains("https://") && !Contains("src="));
 }
 
+// Iteration budgets only (no wall-clock limit can end a call early), so both sweeps are exact.
 TEST_CASE("Recording does not change a run's results; one file per run", "[replay]") {
   const fs::path dir = temp_dir("record");
   const std::string text =
       "seeds: [1, 2]\nticks: 200\n"
       "sweep: {map: [restricted], density: [0.3], agents: [12], method: [nearest, m2m]}\n"
-      "methods: {m2m: {budget: {iterations: 10}}}\n";
+      "methods: {m2m: {budget: {iterations: 10, time_limit_s: 1000}}}\n"
+      "planner: {name: pbs, budget: {iterations: 100000, time_limit_s: 1000}}\n";
   ExperimentConfig plain =
       parse_config(text, "r.yaml", registries().allocators, registries().planners);
   ExperimentConfig recorded = plain;
