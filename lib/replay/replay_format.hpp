@@ -9,7 +9,7 @@
 // W), so 40 robots x 28,800 ticks take about 0.6 MB. Frames come in segments of
 // `keyframe_interval` frames; a segment's first frame also holds every robot's cell (a keyframe),
 // so a reader can start at any segment (fast scrubbing). Each segment is zlib-deflated (the
-// events, mostly the allocator's reassignments, compress about 3:1) and followed by a checksum
+// events, mostly the allocator's reassignments, compress about 2:1) and followed by a checksum
 // (FNV-1a, 32 bits) of its stored bytes, so a corrupted byte is located to one segment of ticks.
 // The viewer page embeds the same format with stored (not deflated) segments.
 //
