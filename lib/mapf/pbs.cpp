@@ -19,7 +19,8 @@ namespace {
 // A high-level node: every robot's path and the priority order so far, as its transitive closure
 // (row i of `higher` is the bit set of robots with priority over i).
 struct Node {
-  std::vector<Path> paths;
+  // Shared between a node and its children until replanned: a child copies pointers, not paths.
+  std::vector<std::shared_ptr<const Path>> paths;
   std::vector<std::uint64_t> higher;
   long long cost = 0;
   // Every conflicting pair (robots of no priority relation), in the order found: the root's by
@@ -60,8 +61,8 @@ class PbsSearch {
     if (ok && latest_)
       for (int a = 0; a < n_; ++a)
         for (int b = a + 1; b < n_; ++b)
-          if (paths_conflict(root->paths[static_cast<std::size_t>(a)],
-                             root->paths[static_cast<std::size_t>(b)]))
+          if (paths_conflict(*root->paths[static_cast<std::size_t>(a)],
+                             *root->paths[static_cast<std::size_t>(b)]))
             root->conflicts.emplace_back(a, b);
     std::vector<std::unique_ptr<Node>> stack;
     if (ok) stack.push_back(std::move(root));
@@ -74,7 +75,7 @@ class PbsSearch {
           latest_ && !node->conflicts.empty() ? node->conflicts.back() : first_conflict(*node);
       if (!conflict) {
         result_.success = true;
-        result_.paths = std::move(node->paths);
+        for (const auto& p : node->paths) result_.paths.push_back(*p);
         break;
       }
       std::vector<std::unique_ptr<Node>> children;
@@ -132,8 +133,8 @@ class PbsSearch {
         bool collides = false;
         for (int j = 0; j < n_ && !collides; ++j)
           collides =
-              is_higher(node, j, x) && paths_conflict(node.paths[static_cast<std::size_t>(x)],
-                                                      node.paths[static_cast<std::size_t>(j)]);
+              is_higher(node, j, x) && paths_conflict(*node.paths[static_cast<std::size_t>(x)],
+                                                      *node.paths[static_cast<std::size_t>(j)]);
         if (!collides) continue;
       }
       if (!replan(node, x, /*root=*/false)) return false;
@@ -166,10 +167,10 @@ class PbsSearch {
       queued[static_cast<std::size_t>(x)] = 0;
       if (!replan(node, x, /*root=*/false)) return false;
       std::erase_if(node.conflicts, [x](const auto& c) { return c.first == x || c.second == x; });
-      const Path& px = node.paths[static_cast<std::size_t>(x)];
+      const Path& px = *node.paths[static_cast<std::size_t>(x)];
       for (int y = 0; y < n_; ++y) {
         if (y == x || queued[static_cast<std::size_t>(y)] || is_higher(node, y, x)) continue;
-        if (!paths_conflict(px, node.paths[static_cast<std::size_t>(y)])) continue;
+        if (!paths_conflict(px, *node.paths[static_cast<std::size_t>(y)])) continue;
         node.conflicts.emplace_back(x, y);
         if (is_higher(node, x, y)) enqueue(y);
       }
@@ -184,7 +185,7 @@ class PbsSearch {
     soft_.clear();
     for (int j = 0; j < n_; ++j) {
       if (j == i) continue;
-      const Path* p = &node.paths[static_cast<std::size_t>(j)];
+      const Path* p = node.paths[static_cast<std::size_t>(j)].get();
       if (root) {
         if (j < i) soft_.add(j, p);
       } else if (is_higher(node, j, i)) {
@@ -201,9 +202,9 @@ class PbsSearch {
             ? sipp_.find_path(start, goal, hard_, soft_, window_, &clock_, budget_.time_limit_s)
             : astar_.find_path(start, goal, hard_, soft_, window_, &clock_, budget_.time_limit_s);
     if (path.empty()) return false;
-    Path& slot = node.paths[static_cast<std::size_t>(i)];
-    node.cost += path_cost(path) - (slot.empty() ? 0 : path_cost(slot));
-    slot = std::move(path);
+    auto& slot = node.paths[static_cast<std::size_t>(i)];
+    node.cost += path_cost(path) - (slot ? path_cost(*slot) : 0);
+    slot = std::make_shared<const Path>(std::move(path));
     return true;
   }
 
@@ -225,7 +226,7 @@ class PbsSearch {
   // The earliest vertex or swap conflict (within the window), by a sweep over time.
   std::optional<std::pair<int, int>> first_conflict(const Node& node) {
     int longest = 0;
-    for (const Path& p : node.paths) longest = std::max(longest, static_cast<int>(p.size()) - 1);
+    for (const auto& p : node.paths) longest = std::max(longest, static_cast<int>(p->size()) - 1);
     const int end = window_ == SpaceTimeAStar::kNoWindow ? longest : std::min(longest, window_);
     const std::int64_t base = next_stamp_;
     next_stamp_ += end + 2;
@@ -235,7 +236,7 @@ class PbsSearch {
       const auto& prev_stamp = stamp_[static_cast<std::size_t>((t + 1) & 1)];
       const auto& prev_agent = agent_[static_cast<std::size_t>((t + 1) & 1)];
       for (int i = 0; i < n_; ++i) {
-        const Path& p = node.paths[static_cast<std::size_t>(i)];
+        const Path& p = *node.paths[static_cast<std::size_t>(i)];
         const Cell c = at_time(p, t);
         const auto ci = static_cast<std::size_t>(c);
         if (stamp[ci] == base + t) return std::pair{agent[ci], i};
@@ -245,7 +246,7 @@ class PbsSearch {
         const Cell from = at_time(p, t - 1);
         if (from == c || prev_stamp[ci] != base + t - 1) continue;
         const int k = prev_agent[ci];  // at c before; a swap if it is at `from` now
-        if (at_time(node.paths[static_cast<std::size_t>(k)], t) == from) return std::pair{k, i};
+        if (at_time(*node.paths[static_cast<std::size_t>(k)], t) == from) return std::pair{k, i};
       }
     }
     return std::nullopt;

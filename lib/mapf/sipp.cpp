@@ -95,6 +95,10 @@ Path Sipp::find_path(Cell start, Cell goal, const ReservationTable& hard,
         // Leaving at the last safe tick: a hard robot may be coming the other way.
         if (depart == here.hi && arrive <= window && hard.edge_count(node.cell, v, depart) > 0)
           continue;
+        const int old = best_[static_cast<std::size_t>(j)];
+        if (old >= 0 && (closed_[static_cast<std::size_t>(old)] ||
+                         nodes_[static_cast<std::size_t>(old)].t < arrive))
+          continue;  // dominated, whatever its conflicts
         int conflicts = node.conflicts;
         if (!soft.empty()) {
           const int wait_end = std::min(depart, window);
@@ -103,13 +107,9 @@ Path Sipp::find_path(Cell start, Cell goal, const ReservationTable& hard,
           if (arrive <= window)
             conflicts += soft.vertex_count(v, arrive) + soft.edge_count(node.cell, v, depart);
         }
-        const int old = best_[static_cast<std::size_t>(j)];
-        if (old >= 0) {
-          const Node& o = nodes_[static_cast<std::size_t>(old)];
-          if (closed_[static_cast<std::size_t>(old)] || o.t < arrive ||
-              (o.t == arrive && o.conflicts <= conflicts))
-            continue;
-        }
+        if (old >= 0 && nodes_[static_cast<std::size_t>(old)].t == arrive &&
+            nodes_[static_cast<std::size_t>(old)].conflicts <= conflicts)
+          continue;
         const int nid = static_cast<int>(nodes_.size());
         best_[static_cast<std::size_t>(j)] = nid;
         nodes_.push_back({v, j, arrive, conflicts, id});
