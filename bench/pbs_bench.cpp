@@ -5,12 +5,14 @@
 //    224 ms with space-time A*.
 //  - Windowed PBS (w = h = 5, RHCR) on RHCR's kiva map with 60, 100 and 140 robots, goals random
 //    endpoints: time per call and success rate (RHCR's PBS: about 29 ms at 60 robots).
+//  - Pbs/<map>/<n>/<sipp|astar>: full PBS on the one-shot classes of issue 11, both low levels.
 // Each benchmark iteration solves the next instance; run with --benchmark_repetitions=1.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <ctime>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,34 +20,24 @@
 #include "grid/layouts.hpp"
 #include "mapf/pbs.hpp"
 #include "mapf/pbs_planner.hpp"
+#include "mapf/scen.hpp"
 #include "util/rng.hpp"
 
 namespace {
-
-std::vector<m2m::Cell> draw_distinct(m2m::Rng& rng, std::vector<m2m::Cell> pool, int n) {
-  std::vector<m2m::Cell> out;
-  for (int i = 0; i < n && !pool.empty(); ++i) {
-    const auto j = static_cast<std::size_t>(
-        m2m::uniform_int(rng, 0, static_cast<std::int64_t>(pool.size()) - 1));
-    out.push_back(pool[j]);
-    pool[j] = pool.back();
-    pool.pop_back();
-  }
-  return out;
-}
 
 struct Instance {
   std::vector<m2m::Cell> starts, goals;
 };
 
+// The instances of `m2m scen` (mapf/scen.hpp): homes to endpoints, instance i from stream i.
 std::vector<Instance> make_instances(const m2m::Grid& grid, int robots, int count,
                                      std::uint64_t seed) {
-  std::vector<m2m::Cell> endpoints = grid.storage;
-  endpoints.insert(endpoints.end(), grid.stations.begin(), grid.stations.end());
   std::vector<Instance> out;
-  m2m::Rng rng(seed);
-  for (int i = 0; i < count; ++i)
-    out.push_back({draw_distinct(rng, grid.homes, robots), draw_distinct(rng, endpoints, robots)});
+  for (int i = 1; i <= count; ++i) {
+    m2m::Rng rng(m2m::derive_seed(seed, static_cast<std::uint64_t>(i)));
+    const m2m::PlanningProblem p = m2m::random_home_to_endpoint(grid, robots, rng, grid.name);
+    out.push_back({p.starts, p.goals});
+  }
   return out;
 }
 
@@ -56,11 +48,12 @@ double percentile(std::vector<double> v, double q) {
   return v[std::min(k, v.size() - 1)];
 }
 
-void run(benchmark::State& state, const m2m::Grid& grid, int robots, int window, int count) {
+void run(benchmark::State& state, const m2m::Grid& grid, int robots, int window, int count,
+         m2m::PbsLowLevel low = m2m::PbsLowLevel::kSipp,
+         m2m::Budget budget = m2m::PbsParams{}.budget) {  // the plugin's default: 1 s, 100k nodes
   const m2m::DistanceTable dist(grid);
   dist.build_endpoint_rows();
   const std::vector<Instance> instances = make_instances(grid, robots, count, 2024);
-  const m2m::Budget budget = m2m::PbsParams{}.budget;  // the plugin's default: 1 s, 100k nodes
   std::vector<double> ms, cpu_ms;
   int solved = 0;
   double nodes = 0;
@@ -69,7 +62,7 @@ void run(benchmark::State& state, const m2m::Grid& grid, int robots, int window,
     const Instance& ins = instances[next++ % instances.size()];
     const std::clock_t cpu0 = std::clock();
     const m2m::PlanResult r =
-        m2m::solve_pbs({&grid, &dist, ins.starts, ins.goals}, budget, m2m::PbsOptions{window});
+        m2m::solve_pbs({&grid, &dist, ins.starts, ins.goals}, budget, m2m::PbsOptions{window, low});
     cpu_ms.push_back(1000.0 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC);
     ms.push_back(r.seconds * 1000.0);
     solved += r.success;
@@ -90,17 +83,55 @@ void PbsRestricted(benchmark::State& state) {
   run(state, grid, static_cast<int>(state.range(0)), 0, 50);
 }
 
-void WindowedPbsKiva(benchmark::State& state) {
-  const std::string path = std::string(M2M_MAPS_DIR) + "/rhcr_kiva.map";
-  if (!std::filesystem::exists(path)) {
-    state.SkipWithError(("map file absent: " + path).c_str());
+// The map of a spec, or nullopt (and the benchmark skipped) when a map file is absent.
+std::optional<m2m::Grid> load_or_skip(benchmark::State& state, const std::string& spec) {
+  if (spec.find('/') != std::string::npos && !std::filesystem::exists(spec)) {
+    state.SkipWithError(("map file absent: " + spec).c_str());
     for (auto _ : state) {
     }
-    return;
+    return std::nullopt;
   }
-  const m2m::Grid grid = m2m::load_map_spec(path).grid;
-  run(state, grid, static_cast<int>(state.range(0)), 5, 20);
+  return m2m::load_map_spec(spec).grid;
 }
+
+void WindowedPbsKiva(benchmark::State& state) {
+  const auto grid = load_or_skip(state, std::string(M2M_MAPS_DIR) + "/rhcr_kiva.map");
+  if (grid) run(state, *grid, static_cast<int>(state.range(0)), 5, 20);
+}
+
+// Pbs/<map>/<n>/<low level>: full PBS on the one-shot classes of issue 11 (results/planners/
+// one_shot.md), 10 s per instance, few instances so that the whole set stays within minutes.
+struct OneShotClass {
+  const char* name;  // in the benchmark name
+  std::string spec;
+  int robots, instances;
+};
+
+[[maybe_unused]] const bool kOneShotRegistered = [] {
+  const std::string kiva = std::string(M2M_MAPS_DIR) + "/rhcr_kiva.map";
+  const std::vector<OneShotClass> classes = {{"restricted-27x50", "restricted", 40, 10},
+                                             {"restricted-61x100", "restricted-61x100", 100, 3},
+                                             {"restricted-61x100", "restricted-61x100", 150, 1},
+                                             {"restricted-125x150", "restricted-125x150", 200, 1},
+                                             {"rhcr_kiva", kiva, 60, 5},
+                                             {"rhcr_kiva", kiva, 100, 5},
+                                             {"rhcr_kiva", kiva, 140, 5}};
+  for (const OneShotClass& c : classes)
+    for (const auto& [low_name, low] : {std::pair{"sipp", m2m::PbsLowLevel::kSipp},
+                                        std::pair{"astar", m2m::PbsLowLevel::kAStar}}) {
+      const std::string name =
+          std::string("Pbs/") + c.name + "/" + std::to_string(c.robots) + "/" + low_name;
+      benchmark::RegisterBenchmark(
+          name.c_str(),
+          [c, low = low](benchmark::State& state) {
+            const auto grid = load_or_skip(state, c.spec);
+            if (grid) run(state, *grid, c.robots, 0, c.instances, low, m2m::Budget{1000000, 10.0});
+          })
+          ->Iterations(c.instances)
+          ->Unit(benchmark::kMillisecond);
+    }
+  return true;
+}();
 
 BENCHMARK(PbsRestricted)->Arg(40)->Iterations(50)->Unit(benchmark::kMillisecond);
 BENCHMARK(WindowedPbsKiva)
