@@ -39,11 +39,12 @@ class PbsSearch {
         budget_(budget),
         n_(static_cast<int>(problem.starts.size())),
         words_((n_ + 63) / 64),
-        window_(options.window > 0 ? options.window : SpaceTimeAStar::kNoWindow),
-        low_level_(options.low_level),
+        window_(options.window > 0 ? options.window : LowLevelSearch::kNoWindow),
         latest_(options.conflict_choice == PbsConflictChoice::kLatest),
-        astar_(*problem.grid, *problem.dist),
-        sipp_(*problem.grid, *problem.dist),
+        low_(options.low_level == PbsLowLevel::kSipp
+                 ? std::unique_ptr<LowLevelSearch>(new Sipp(*problem.grid, *problem.dist))
+                 : std::unique_ptr<LowLevelSearch>(
+                       new SpaceTimeAStar(*problem.grid, *problem.dist))),
         hard_(problem.grid->size()),
         soft_(problem.grid->size()),
         tracker_(budget),
@@ -197,10 +198,7 @@ class PbsSearch {
     ++result_.low_level_calls;
     const Cell start = problem_.starts[static_cast<std::size_t>(i)];
     const Cell goal = problem_.goals[static_cast<std::size_t>(i)];
-    Path path =
-        low_level_ == PbsLowLevel::kSipp
-            ? sipp_.find_path(start, goal, hard_, soft_, window_, &clock_, budget_.time_limit_s)
-            : astar_.find_path(start, goal, hard_, soft_, window_, &clock_, budget_.time_limit_s);
+    Path path = low_->find_path(start, goal, hard_, soft_, window_, &clock_, budget_.time_limit_s);
     if (path.empty()) return false;
     auto& slot = node.paths[static_cast<std::size_t>(i)];
     node.cost += path_cost(path) - (slot ? path_cost(*slot) : 0);
@@ -210,7 +208,7 @@ class PbsSearch {
 
   int last_time(const Path& a, const Path& b) const {
     const int t = static_cast<int>(std::max(a.size(), b.size())) - 1;
-    return window_ == SpaceTimeAStar::kNoWindow ? t : std::min(t, window_);
+    return window_ == LowLevelSearch::kNoWindow ? t : std::min(t, window_);
   }
 
   bool paths_conflict(const Path& a, const Path& b) const {
@@ -227,7 +225,7 @@ class PbsSearch {
   std::optional<std::pair<int, int>> first_conflict(const Node& node) {
     int longest = 0;
     for (const auto& p : node.paths) longest = std::max(longest, static_cast<int>(p->size()) - 1);
-    const int end = window_ == SpaceTimeAStar::kNoWindow ? longest : std::min(longest, window_);
+    const int end = window_ == LowLevelSearch::kNoWindow ? longest : std::min(longest, window_);
     const std::int64_t base = next_stamp_;
     next_stamp_ += end + 2;
     for (int t = 0; t <= end; ++t) {
@@ -255,10 +253,8 @@ class PbsSearch {
   const PlanningProblem& problem_;
   Budget budget_;
   int n_, words_, window_;
-  PbsLowLevel low_level_;
   bool latest_;
-  SpaceTimeAStar astar_;
-  Sipp sipp_;
+  std::unique_ptr<LowLevelSearch> low_;
   ReservationTable hard_, soft_;
   Stopwatch clock_;
   BudgetTracker tracker_;

@@ -24,9 +24,8 @@ std::pair<int, int> Sipp::intervals_of(Cell c, const ReservationTable& hard, int
   return {cell_first_[ci], cell_count_[ci]};
 }
 
-Path Sipp::find_path(Cell start, Cell goal, const ReservationTable& hard,
-                     const ReservationTable& soft, int window, const Stopwatch* clock,
-                     double time_limit_s) {
+Path Sipp::search(Cell start, Cell goal, const ReservationTable& hard, const ReservationTable& soft,
+                  int window, const Stopwatch* clock, double time_limit_s) {
   nodes_.clear();
   heap_.clear();
   closed_.clear();

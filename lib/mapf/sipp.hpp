@@ -1,12 +1,7 @@
 #pragma once
 // Safe-interval path planning (SIPP, Phillips & Likhachev, ICRA 2011), PBS's default low level
-// (issue 11; the public PBS of Ma et al. 2019 uses it too). Same contract as SpaceTimeAStar
-// (space_time_astar.hpp): a shortest path for one robot from its start (t = 0) to its goal that
-// avoids the paths of the higher-priority robots (`hard`: no vertex conflict, no swap, a hard
-// robot resting at the end of its path blocks that cell forever from its arrival on), finishing
-// at the goal only at a time after which no hard robot ever enters the goal (goal holding: the
-// robot stays there). Ties between equal f break by fewer conflicts with `soft`, then larger g;
-// constraints and soft conflicts count only up to `window`.
+// (issue 11; the public PBS of Ma et al. 2019 uses it too), with the contract of
+// low_level_search.hpp, the same as the space-time A*'s (space_time_astar.hpp).
 //
 // The algorithm. A cell's safe intervals are the maximal time intervals in which no hard robot is
 // there (ReservationTable::safe_intervals). A search state is (cell, safe interval); its g is the
@@ -30,6 +25,7 @@
 
 #include "grid/distance_table.hpp"
 #include "grid/grid.hpp"
+#include "mapf/low_level_search.hpp"
 #include "mapf/planner.hpp"
 #include "mapf/reservation_table.hpp"
 #include "mapf/search_heap.hpp"
@@ -37,23 +33,13 @@
 
 namespace m2m {
 
-class Sipp {
+class Sipp : public LowLevelSearch {
  public:
-  static constexpr int kNoWindow = std::numeric_limits<int>::max();
-
   Sipp(const Grid& grid, const DistanceTable& dist);
 
-  // A shortest path under the constraints, ending at `goal`; empty when there is none or when
-  // `clock` passes `time_limit_s`.
-  Path find_path(Cell start, Cell goal, const ReservationTable& hard, const ReservationTable& soft,
-                 int window = kNoWindow, const Stopwatch* clock = nullptr,
-                 double time_limit_s = std::numeric_limits<double>::infinity());
-
-  // Conflicts of the last path found with `soft` (within the window), as counted above.
-  int last_conflicts() const { return last_conflicts_; }
-  std::int64_t expansions() const { return expansions_; }
-
  private:
+  Path search(Cell start, Cell goal, const ReservationTable& hard, const ReservationTable& soft,
+              int window, const Stopwatch* clock, double time_limit_s) override;
   struct Node {
     Cell cell;
     int interval;  // index into intervals_
@@ -75,8 +61,6 @@ class Sipp {
   std::vector<std::uint32_t> cell_stamp_;
   std::vector<int> cell_first_, cell_count_;
   std::uint32_t stamp_ = 0;
-  int last_conflicts_ = 0;
-  std::int64_t expansions_ = 0;
 };
 
 }  // namespace m2m

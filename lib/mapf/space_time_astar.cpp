@@ -133,9 +133,9 @@ void SpaceTimeAStar::compute_latest(Cell goal, const ReservationTable& hard) {
   }
 }
 
-Path SpaceTimeAStar::find_path(Cell start, Cell goal, const ReservationTable& hard,
-                               const ReservationTable& soft, int window, const Stopwatch* clock,
-                               double time_limit_s) {
+Path SpaceTimeAStar::search(Cell start, Cell goal, const ReservationTable& hard,
+                            const ReservationTable& soft, int window, const Stopwatch* clock,
+                            double time_limit_s) {
   nodes_.clear();
   heap_.clear();
   closed_.clear();

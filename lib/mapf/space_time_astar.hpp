@@ -25,6 +25,7 @@
 
 #include "grid/distance_table.hpp"
 #include "grid/grid.hpp"
+#include "mapf/low_level_search.hpp"
 #include "mapf/planner.hpp"
 #include "mapf/reservation_table.hpp"
 #include "mapf/search_heap.hpp"
@@ -32,23 +33,13 @@
 
 namespace m2m {
 
-class SpaceTimeAStar {
+class SpaceTimeAStar : public LowLevelSearch {
  public:
-  static constexpr int kNoWindow = std::numeric_limits<int>::max();
-
   SpaceTimeAStar(const Grid& grid, const DistanceTable& dist);
 
-  // A shortest path under the constraints, ending at `goal`; empty when there is none or when
-  // `clock` passes `time_limit_s`.
-  Path find_path(Cell start, Cell goal, const ReservationTable& hard, const ReservationTable& soft,
-                 int window = kNoWindow, const Stopwatch* clock = nullptr,
-                 double time_limit_s = std::numeric_limits<double>::infinity());
-
-  // Conflicts of the last path found with `soft` (within the window).
-  int last_conflicts() const { return last_conflicts_; }
-  std::int64_t expansions() const { return expansions_; }
-
  private:
+  Path search(Cell start, Cell goal, const ReservationTable& hard, const ReservationTable& soft,
+              int window, const Stopwatch* clock, double time_limit_s) override;
   struct Node {
     Cell cell;
     int t;
@@ -78,8 +69,6 @@ class SpaceTimeAStar {
   std::vector<int> latest_, blocked_from_;
   std::vector<std::pair<int, Cell>> latest_heap_;
   std::vector<Cell> bfs_queue_;
-  int last_conflicts_ = 0;
-  std::int64_t expansions_ = 0;
 };
 
 }  // namespace m2m
