@@ -338,6 +338,7 @@ TEST_CASE("pbs plugin: parameters, defaults and registration", "[pbs]") {
   CHECK(def->params()["replan_every"] == 5);
   CHECK(def->params()["budget"]["time_limit_s"] == 1.0);
   CHECK(def->params()["low_level"] == "sipp");
+  CHECK(def->params()["restarts"] == 0);
   CHECK(registry.make("pbs", YAML::Load("{low_level: astar}"), "cfg.yaml", "planner")
             ->params()["low_level"] == "astar");
   CHECK_THROWS_WITH(
@@ -426,4 +427,39 @@ TEST_CASE("scen: the mapf-visualizer log", "[pbs]") {
         "agents=2\nmap_file=tiny.map\nsolver=pbs\nsolved=1\nsoc=2\nmakespan=2\ncomp_time=12\n"
         "starts=(0,0),(2,1),\ngoals=(2,0),(2,1),\nsolution=\n"
         "0:(0,0),(2,1),\n1:(1,0),(2,1),\n2:(2,0),(2,1),\n");
+}
+
+TEST_CASE("PBS restarts from a shuffled root within the budget, reproducibly", "[pbs]") {
+  // The three robots of a corridor with one pocket: whatever the search does, the same seed and
+  // node budget give the same result, a restart never exceeds the node budget, and a plan found
+  // after restarts is valid.
+  const m2m::Grid pocket = make_grid({".......", "@@@.@@@"});
+  const m2m::DistanceTable dist(pocket);
+  const std::vector<Cell> s3 = {pocket.at(0, 0), pocket.at(0, 1), pocket.at(0, 6)};
+  const std::vector<Cell> g3 = {pocket.at(0, 6), pocket.at(0, 5), pocket.at(0, 0)};
+  m2m::PbsOptions options;
+  options.seed = 5;
+  options.restarts = 100;
+  const m2m::PlanResult a = m2m::solve_pbs({&pocket, &dist, s3, g3}, nodes(300), options);
+  const m2m::PlanResult b = m2m::solve_pbs({&pocket, &dist, s3, g3}, nodes(300), options);
+  CHECK(a.nodes <= 300);
+  CHECK(a.success == b.success);
+  CHECK(a.nodes == b.nodes);
+  CHECK(a.paths == b.paths);
+  if (a.success) CHECK(m2m::validate_plan(pocket, s3, g3, a.paths, 0) == "");
+  // Without restarts the search stops when its one tree is exhausted.
+  options.restarts = 0;
+  const m2m::PlanResult once = m2m::solve_pbs({&pocket, &dist, s3, g3}, nodes(300), options);
+  CHECK(once.nodes <= a.nodes);
+  // Two robots that cannot swap in a corridor: the root and each restart's root, one node each.
+  const m2m::Grid corridor = make_grid({"......"});
+  const m2m::DistanceTable cd(corridor);
+  options.restarts = 100;
+  const m2m::PlanResult r = m2m::solve_pbs({&corridor,
+                                            &cd,
+                                            {corridor.at(0, 0), corridor.at(0, 5)},
+                                            {corridor.at(0, 5), corridor.at(0, 0)}},
+                                           nodes(1000), options);
+  CHECK_FALSE(r.success);
+  CHECK(r.nodes == 101);
 }

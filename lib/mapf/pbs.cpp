@@ -4,6 +4,7 @@
 #include <bit>
 #include <functional>
 #include <memory>
+#include <numeric>
 #include <optional>
 #include <utility>
 
@@ -11,6 +12,7 @@
 #include "mapf/reservation_table.hpp"
 #include "mapf/sipp.hpp"
 #include "mapf/space_time_astar.hpp"
+#include "util/rng.hpp"
 
 namespace m2m {
 
@@ -53,12 +55,15 @@ class PbsSearch {
     if (options.window > 0) result_.valid_for = options.window;
   }
 
-  PlanResult run() {
+  // One depth-first search from a root planned in `order`; the budget and the counts of result()
+  // carry over from earlier runs.
+  PlanResult run(const std::vector<int>& order) {
     auto root = std::make_unique<Node>();
     root->paths.resize(static_cast<std::size_t>(n_));
     root->higher.assign(static_cast<std::size_t>(n_ * words_), 0);
     bool ok = true;
-    for (int i = 0; i < n_ && ok; ++i) ok = replan(*root, i, /*root=*/true);
+    for (int k = 0; k < n_ && ok; ++k)
+      ok = replan(*root, order[static_cast<std::size_t>(k)], /*root=*/true);
     if (ok && latest_)
       for (int a = 0; a < n_; ++a)
         for (int b = a + 1; b < n_; ++b)
@@ -94,6 +99,8 @@ class PbsSearch {
     result_.seconds = tracker_.seconds();
     return result_;
   }
+
+  bool out_of_budget() const { return tracker_.exhausted(); }
 
  private:
   bool is_higher(const Node& node, int j, int i) const {  // j has priority over i
@@ -188,7 +195,7 @@ class PbsSearch {
       if (j == i) continue;
       const Path* p = node.paths[static_cast<std::size_t>(j)].get();
       if (root) {
-        if (j < i) soft_.add(j, p);
+        if (p) soft_.add(j, p);  // planned before i
       } else if (is_higher(node, j, i)) {
         hard_.add(j, p);
       } else if (!is_higher(node, i, j)) {
@@ -269,7 +276,21 @@ class PbsSearch {
 PlanResult solve_pbs(const PlanningProblem& problem, const Budget& budget,
                      const PbsOptions& options) {
   PbsSearch search(problem, budget, options);
-  return search.run();
+  std::vector<int> order(problem.starts.size());
+  std::iota(order.begin(), order.end(), 0);
+  PlanResult result = search.run(order);
+  // Restarts: a tree exhausted within the budget (PBS is incomplete) is searched again from a
+  // root planned in a shuffled order, which changes the root's soft tie-breaks and so its
+  // conflicts.
+  Rng rng(options.seed);
+  for (int k = 0; k < options.restarts && !result.success && !search.out_of_budget(); ++k) {
+    for (std::size_t i = order.size(); i > 1; --i)
+      std::swap(
+          order[i - 1],
+          order[static_cast<std::size_t>(uniform_int(rng, 0, static_cast<std::int64_t>(i) - 1))]);
+    result = search.run(order);
+  }
+  return result;
 }
 
 }  // namespace m2m

@@ -9,11 +9,14 @@
 // low-level search, SIPP or space-time A*). A child whose replanning fails is dropped; of the two
 // children the cheaper (sum of costs) is explored first. The search ends at the first
 // conflict-free node, or fails when the tree is exhausted or the budget ends (nodes expanded,
-// wall time).
+// wall time). A tree exhausted within the budget is searched again from a root planned in a
+// shuffled order (PbsOptions::restarts), the budget shared.
 //
 // Windowed mode (RHCR, Li et al. AAAI 2021): with window w > 0 only conflicts at times <= w are
 // resolved and the low level ignores other robots after w; paths still reach the goals, and the
 // plan is collision-free for the first w ticks (PlanResult::valid_for = w).
+#include <cstdint>
+
 #include "mapf/planner.hpp"
 #include "util/budget.hpp"
 
@@ -31,6 +34,10 @@ struct PbsOptions {
   int window = 0;  // 0: full paths
   PbsLowLevel low_level = PbsLowLevel::kSipp;
   PbsConflictChoice conflict_choice = PbsConflictChoice::kLatest;
+  // Searches again from a root planned in a shuffled order (seeded by `seed`) when the tree is
+  // exhausted within the budget, at most this many times.
+  int restarts = 0;
+  std::uint64_t seed = 1;
 };
 
 PlanResult solve_pbs(const PlanningProblem& problem, const Budget& budget,

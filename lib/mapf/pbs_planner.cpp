@@ -13,6 +13,7 @@ PbsParams read_pbs_params(ParamReader& reader) {
   std::string low_level = "sipp";
   reader.read("low_level", low_level, {"sipp", "astar"});
   p.low_level = low_level == "astar" ? PbsLowLevel::kAStar : PbsLowLevel::kSipp;
+  reader.read("restarts", p.restarts, 0, 1000000);
   if (p.window > 0 && p.replan_every > p.window)
     reader.fail("replan_every", std::string("expected at most window (") +
                                     std::to_string(p.window) +
@@ -32,6 +33,7 @@ nlohmann::json default_echo(const PbsParams& p) {
   j["window"] = p.window;
   j["replan_every"] = p.replan_every;
   j["low_level"] = p.low_level == PbsLowLevel::kAStar ? "astar" : "sipp";
+  j["restarts"] = p.restarts;
   return j;
 }
 
@@ -41,7 +43,11 @@ PbsPlanner::PbsPlanner(PbsParams params, nlohmann::json echo)
     : params_(params), echo_(echo.is_null() ? default_echo(params_) : std::move(echo)) {}
 
 PlanResult PbsPlanner::plan(const PlanningProblem& problem, const Budget& budget) {
-  return solve_pbs(problem, budget, PbsOptions{params_.window, params_.low_level});
+  PbsOptions options;
+  options.window = params_.window;
+  options.low_level = params_.low_level;
+  options.restarts = params_.restarts;
+  return solve_pbs(problem, budget, options);
 }
 
 void register_pbs_planner(PlannerRegistry& registry) {

@@ -15,9 +15,11 @@ struct PbsParams {
   int window = 0;        // w: resolve conflicts only within w ticks (0: full paths, the paper's)
   int replan_every = 5;  // h: windowed mode replans every h ticks (ignored when window = 0)
   PbsLowLevel low_level = PbsLowLevel::kSipp;  // `low_level: sipp | astar`
+  int restarts = 0;  // searches from a shuffled root after an exhausted tree (PbsOptions)
 };
 
-// Reads {budget: {iterations, time_limit_s}, window, replan_every, low_level}; replan_every <=
+// Reads {budget: {iterations, time_limit_s}, window, replan_every, low_level, restarts};
+// replan_every <=
 // window when windowed (otherwise robots would execute unchecked ticks).
 PbsParams read_pbs_params(ParamReader& reader);
 
