@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <ctime>
 #include <iostream>
 #include <limits>
 
@@ -40,8 +41,11 @@ int run_plan_command(const std::string& map, const std::string& scen, int k,
   const DistanceTable dist(grid);
   PlanningProblem problem{&grid, &dist, scenario.starts, scenario.goals};
   const Stopwatch clock;
+  const std::clock_t cpu0 = std::clock();
   const PlanResult result = solver->plan(problem, budget);
   const double ms = clock.seconds() * 1000.0;
+  // CPU time too: on a shared machine wall time includes waiting for a core.
+  const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
 
   std::string invalid;
   if (result.success) {
@@ -54,7 +58,7 @@ int run_plan_command(const std::string& map, const std::string& scen, int k,
   }
   const bool solved = result.success && invalid.empty();
   std::cout << "agents=" << problem.starts.size() << " planner=" << planner
-            << " success=" << (solved ? 1 : 0) << " runtime_ms=" << ms;
+            << " success=" << (solved ? 1 : 0) << " runtime_ms=" << ms << " cpu_ms=" << cpu_ms;
   if (solved)
     std::cout << " soc=" << sum_of_costs(result.paths) << " makespan=" << makespan(result.paths);
   std::cout << " nodes=" << result.nodes << " low_level_calls=" << result.low_level_calls << '\n';

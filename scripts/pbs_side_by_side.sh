@@ -6,8 +6,9 @@
 # CLASS is MAP_STEM-N with INST_DIR/MAP_STEM.map and INST_DIR/MAP_STEM-N-i.scen from `m2m scen`;
 # PLANNERS is a comma list of sipp, astar, ref. Ours runs on the .map file written by `m2m scen`
 # as layout / map spec (the public PBS reads INST_DIR/MAP_STEM.map, the same cells).
-# Times: ours = m2m plan's runtime_ms, the wall time of the plan call (lazy distance rows
-# included); the public PBS = its own reported runtime (clock(), its heuristics excluded).
+# Times are CPU times, so that a loaded machine does not skew the ratio: ours = m2m plan's
+# cpu_ms, the plan call's (lazy distance rows included); the public PBS = its own reported runtime
+# (clock(), its heuristics excluded).
 set -euo pipefail
 m2m=$1 ref=$2 dir=$3 out=$4 secs=$5 count=$6 planners=$7
 shift 7
@@ -32,7 +33,7 @@ for cls in "$@"; do
         line=$(timeout $((secs + 30)) "$m2m" plan "$spec" "$scen" -t "$secs" \
           -p "{low_level: $p}" 2>/dev/null || true)
         ok=$(sed -n 's/.*success=\([01]\).*/\1/p' <<<"$line")
-        ms=$(sed -n 's/.*runtime_ms=\([0-9.e+-]*\).*/\1/p' <<<"$line")
+        ms=$(sed -n 's/.*cpu_ms=\([0-9.e+-]*\).*/\1/p' <<<"$line")
         soc=$(sed -n 's/.*soc=\([0-9]*\).*/\1/p' <<<"$line")
         echo "$cls,$i,$p,${ok:-0},$(awk "BEGIN{print ${ms:-0}/1000}"),$soc" >>"$out"
       fi
