@@ -4,6 +4,7 @@
 #include <bit>
 #include <functional>
 #include <memory>
+#include <numeric>
 #include <optional>
 #include <utility>
 
@@ -11,6 +12,7 @@
 #include "mapf/reservation_table.hpp"
 #include "mapf/sipp.hpp"
 #include "mapf/space_time_astar.hpp"
+#include "util/rng.hpp"
 
 namespace m2m {
 
@@ -19,7 +21,8 @@ namespace {
 // A high-level node: every robot's path and the priority order so far, as its transitive closure
 // (row i of `higher` is the bit set of robots with priority over i).
 struct Node {
-  std::vector<Path> paths;
+  // Shared between a node and its children until replanned: a child copies pointers, not paths.
+  std::vector<std::shared_ptr<const Path>> paths;
   std::vector<std::uint64_t> higher;
   long long cost = 0;
   // Every conflicting pair (robots of no priority relation), in the order found: the root's by
@@ -38,11 +41,12 @@ class PbsSearch {
         budget_(budget),
         n_(static_cast<int>(problem.starts.size())),
         words_((n_ + 63) / 64),
-        window_(options.window > 0 ? options.window : SpaceTimeAStar::kNoWindow),
-        low_level_(options.low_level),
+        window_(options.window > 0 ? options.window : LowLevelSearch::kNoWindow),
         latest_(options.conflict_choice == PbsConflictChoice::kLatest),
-        astar_(*problem.grid, *problem.dist),
-        sipp_(*problem.grid, *problem.dist),
+        low_(options.low_level == PbsLowLevel::kSipp
+                 ? std::unique_ptr<LowLevelSearch>(new Sipp(*problem.grid, *problem.dist))
+                 : std::unique_ptr<LowLevelSearch>(
+                       new SpaceTimeAStar(*problem.grid, *problem.dist))),
         hard_(problem.grid->size()),
         soft_(problem.grid->size()),
         tracker_(budget),
@@ -51,17 +55,20 @@ class PbsSearch {
     if (options.window > 0) result_.valid_for = options.window;
   }
 
-  PlanResult run() {
+  // One depth-first search from a root planned in `order`; the budget and the counts of result()
+  // carry over from earlier runs.
+  PlanResult run(const std::vector<int>& order) {
     auto root = std::make_unique<Node>();
     root->paths.resize(static_cast<std::size_t>(n_));
     root->higher.assign(static_cast<std::size_t>(n_ * words_), 0);
     bool ok = true;
-    for (int i = 0; i < n_ && ok; ++i) ok = replan(*root, i, /*root=*/true);
+    for (int k = 0; k < n_ && ok; ++k)
+      ok = replan(*root, order[static_cast<std::size_t>(k)], /*root=*/true);
     if (ok && latest_)
       for (int a = 0; a < n_; ++a)
         for (int b = a + 1; b < n_; ++b)
-          if (paths_conflict(root->paths[static_cast<std::size_t>(a)],
-                             root->paths[static_cast<std::size_t>(b)]))
+          if (paths_conflict(*root->paths[static_cast<std::size_t>(a)],
+                             *root->paths[static_cast<std::size_t>(b)]))
             root->conflicts.emplace_back(a, b);
     std::vector<std::unique_ptr<Node>> stack;
     if (ok) stack.push_back(std::move(root));
@@ -74,7 +81,7 @@ class PbsSearch {
           latest_ && !node->conflicts.empty() ? node->conflicts.back() : first_conflict(*node);
       if (!conflict) {
         result_.success = true;
-        result_.paths = std::move(node->paths);
+        for (const auto& p : node->paths) result_.paths.push_back(*p);
         break;
       }
       std::vector<std::unique_ptr<Node>> children;
@@ -92,6 +99,8 @@ class PbsSearch {
     result_.seconds = tracker_.seconds();
     return result_;
   }
+
+  bool out_of_budget() const { return tracker_.exhausted(); }
 
  private:
   bool is_higher(const Node& node, int j, int i) const {  // j has priority over i
@@ -132,8 +141,8 @@ class PbsSearch {
         bool collides = false;
         for (int j = 0; j < n_ && !collides; ++j)
           collides =
-              is_higher(node, j, x) && paths_conflict(node.paths[static_cast<std::size_t>(x)],
-                                                      node.paths[static_cast<std::size_t>(j)]);
+              is_higher(node, j, x) && paths_conflict(*node.paths[static_cast<std::size_t>(x)],
+                                                      *node.paths[static_cast<std::size_t>(j)]);
         if (!collides) continue;
       }
       if (!replan(node, x, /*root=*/false)) return false;
@@ -166,10 +175,10 @@ class PbsSearch {
       queued[static_cast<std::size_t>(x)] = 0;
       if (!replan(node, x, /*root=*/false)) return false;
       std::erase_if(node.conflicts, [x](const auto& c) { return c.first == x || c.second == x; });
-      const Path& px = node.paths[static_cast<std::size_t>(x)];
+      const Path& px = *node.paths[static_cast<std::size_t>(x)];
       for (int y = 0; y < n_; ++y) {
         if (y == x || queued[static_cast<std::size_t>(y)] || is_higher(node, y, x)) continue;
-        if (!paths_conflict(px, node.paths[static_cast<std::size_t>(y)])) continue;
+        if (!paths_conflict(px, *node.paths[static_cast<std::size_t>(y)])) continue;
         node.conflicts.emplace_back(x, y);
         if (is_higher(node, x, y)) enqueue(y);
       }
@@ -184,9 +193,9 @@ class PbsSearch {
     soft_.clear();
     for (int j = 0; j < n_; ++j) {
       if (j == i) continue;
-      const Path* p = &node.paths[static_cast<std::size_t>(j)];
+      const Path* p = node.paths[static_cast<std::size_t>(j)].get();
       if (root) {
-        if (j < i) soft_.add(j, p);
+        if (p) soft_.add(j, p);  // planned before i
       } else if (is_higher(node, j, i)) {
         hard_.add(j, p);
       } else if (!is_higher(node, i, j)) {
@@ -196,20 +205,17 @@ class PbsSearch {
     ++result_.low_level_calls;
     const Cell start = problem_.starts[static_cast<std::size_t>(i)];
     const Cell goal = problem_.goals[static_cast<std::size_t>(i)];
-    Path path =
-        low_level_ == PbsLowLevel::kSipp
-            ? sipp_.find_path(start, goal, hard_, soft_, window_, &clock_, budget_.time_limit_s)
-            : astar_.find_path(start, goal, hard_, soft_, window_, &clock_, budget_.time_limit_s);
+    Path path = low_->find_path(start, goal, hard_, soft_, window_, &clock_, budget_.time_limit_s);
     if (path.empty()) return false;
-    Path& slot = node.paths[static_cast<std::size_t>(i)];
-    node.cost += path_cost(path) - (slot.empty() ? 0 : path_cost(slot));
-    slot = std::move(path);
+    auto& slot = node.paths[static_cast<std::size_t>(i)];
+    node.cost += path_cost(path) - (slot ? path_cost(*slot) : 0);
+    slot = std::make_shared<const Path>(std::move(path));
     return true;
   }
 
   int last_time(const Path& a, const Path& b) const {
     const int t = static_cast<int>(std::max(a.size(), b.size())) - 1;
-    return window_ == SpaceTimeAStar::kNoWindow ? t : std::min(t, window_);
+    return window_ == LowLevelSearch::kNoWindow ? t : std::min(t, window_);
   }
 
   bool paths_conflict(const Path& a, const Path& b) const {
@@ -225,8 +231,8 @@ class PbsSearch {
   // The earliest vertex or swap conflict (within the window), by a sweep over time.
   std::optional<std::pair<int, int>> first_conflict(const Node& node) {
     int longest = 0;
-    for (const Path& p : node.paths) longest = std::max(longest, static_cast<int>(p.size()) - 1);
-    const int end = window_ == SpaceTimeAStar::kNoWindow ? longest : std::min(longest, window_);
+    for (const auto& p : node.paths) longest = std::max(longest, static_cast<int>(p->size()) - 1);
+    const int end = window_ == LowLevelSearch::kNoWindow ? longest : std::min(longest, window_);
     const std::int64_t base = next_stamp_;
     next_stamp_ += end + 2;
     for (int t = 0; t <= end; ++t) {
@@ -235,7 +241,7 @@ class PbsSearch {
       const auto& prev_stamp = stamp_[static_cast<std::size_t>((t + 1) & 1)];
       const auto& prev_agent = agent_[static_cast<std::size_t>((t + 1) & 1)];
       for (int i = 0; i < n_; ++i) {
-        const Path& p = node.paths[static_cast<std::size_t>(i)];
+        const Path& p = *node.paths[static_cast<std::size_t>(i)];
         const Cell c = at_time(p, t);
         const auto ci = static_cast<std::size_t>(c);
         if (stamp[ci] == base + t) return std::pair{agent[ci], i};
@@ -245,7 +251,7 @@ class PbsSearch {
         const Cell from = at_time(p, t - 1);
         if (from == c || prev_stamp[ci] != base + t - 1) continue;
         const int k = prev_agent[ci];  // at c before; a swap if it is at `from` now
-        if (at_time(node.paths[static_cast<std::size_t>(k)], t) == from) return std::pair{k, i};
+        if (at_time(*node.paths[static_cast<std::size_t>(k)], t) == from) return std::pair{k, i};
       }
     }
     return std::nullopt;
@@ -254,10 +260,8 @@ class PbsSearch {
   const PlanningProblem& problem_;
   Budget budget_;
   int n_, words_, window_;
-  PbsLowLevel low_level_;
   bool latest_;
-  SpaceTimeAStar astar_;
-  Sipp sipp_;
+  std::unique_ptr<LowLevelSearch> low_;
   ReservationTable hard_, soft_;
   Stopwatch clock_;
   BudgetTracker tracker_;
@@ -272,7 +276,21 @@ class PbsSearch {
 PlanResult solve_pbs(const PlanningProblem& problem, const Budget& budget,
                      const PbsOptions& options) {
   PbsSearch search(problem, budget, options);
-  return search.run();
+  std::vector<int> order(problem.starts.size());
+  std::iota(order.begin(), order.end(), 0);
+  PlanResult result = search.run(order);
+  // Restarts: a tree exhausted within the budget (PBS is incomplete) is searched again from a
+  // root planned in a shuffled order, which changes the root's soft tie-breaks and so its
+  // conflicts.
+  Rng rng(options.seed);
+  for (int k = 0; k < options.restarts && !result.success && !search.out_of_budget(); ++k) {
+    for (std::size_t i = order.size(); i > 1; --i)
+      std::swap(
+          order[i - 1],
+          order[static_cast<std::size_t>(uniform_int(rng, 0, static_cast<std::int64_t>(i) - 1))]);
+    result = search.run(order);
+  }
+  return result;
 }
 
 }  // namespace m2m
