@@ -65,9 +65,10 @@ TEST_CASE("pp on random tiny instances: valid, never below the optimum, reproduc
     std::vector<Cell> starts = free, goals = free;
     for (auto* v : {&starts, &goals}) {  // a seeded partial shuffle: distinct cells
       for (std::size_t i = 0; i < static_cast<std::size_t>(agents); ++i)
-        std::swap((*v)[i], (*v)[static_cast<std::size_t>(m2m::uniform_int(
-                               rng, static_cast<std::int64_t>(i),
-                               static_cast<std::int64_t>(v->size()) - 1))]);
+        std::swap(
+            (*v)[i],
+            (*v)[static_cast<std::size_t>(m2m::uniform_int(
+                rng, static_cast<std::int64_t>(i), static_cast<std::int64_t>(v->size()) - 1))]);
       v->resize(static_cast<std::size_t>(agents));
     }
     const m2m::DistanceTable dist(g);

@@ -16,7 +16,7 @@ namespace m2m {
 namespace {
 
 struct Constraint {
-  enum class Kind { kVertex, kEdge, kFromTime, kFinishAfter };
+  enum class Kind { kVertex, kEdge, kFromTime, kFinishAfter, kNone };  // kNone: a bypass
   Kind kind = Kind::kVertex;
   int agent = -1;
   Cell from = -1, to = -1;  // kEdge: from -> to; the others: `to` is the cell
@@ -208,6 +208,7 @@ class EcbsSearch {
     // paths_ / lbs_ hold node `id`; copied, since analysing a child overwrites them.
     const std::vector<const Path*> paths = paths_;
     const std::vector<int> lbs = lbs_;
+    std::vector<CtNode> children;
     for (const Constraint& constraint : {first, second}) {
       const int a = constraint.agent;
       const auto ua = static_cast<std::size_t>(a);
@@ -235,6 +236,19 @@ class EcbsSearch {
       paths_ = paths;
       paths_[ua] = &child.path;
       child.conflicts = analyse().first;
+      // Bypass (Boyarski et al. 2015, as EECBS uses it): a child path within the focal bound
+      // with fewer conflicts replaces the node's path, without a split. The path also satisfies
+      // the node's own constraints, so the bypass node keeps them (kNone) and the robot's bound.
+      if (child.cost <= bound() && child.conflicts < parent.conflicts) {
+        child.constraint.kind = Constraint::Kind::kNone;
+        child.agent_lb = lbs[ua];
+        child.lb = parent.lb;
+        children.assign(1, std::move(child));
+        break;
+      }
+      children.push_back(std::move(child));
+    }
+    for (CtNode& child : children) {
       nodes_.push_back(std::move(child));
       insert_open(static_cast<int>(nodes_.size()) - 1);
     }
@@ -253,6 +267,8 @@ class EcbsSearch {
         break;
       case Constraint::Kind::kFinishAfter:
         out.finish_after = std::max(out.finish_after, c.t);
+        break;
+      case Constraint::Kind::kNone:
         break;
     }
   }

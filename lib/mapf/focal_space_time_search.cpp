@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <unordered_set>
 
 namespace m2m {
 
@@ -19,7 +18,11 @@ bool focal_after(int ca, int fa, int ta, int na, int cb, int fb, int tb, int nb)
 }  // namespace
 
 FocalSpaceTimeSearch::FocalSpaceTimeSearch(const Grid& grid, const DistanceTable& dist)
-    : grid_(grid), dist_(dist), banned_from_(static_cast<std::size_t>(grid.size()), kNever) {}
+    : grid_(grid),
+      dist_(dist),
+      banned_from_(static_cast<std::size_t>(grid.size()), kNever),
+      vertex_times_(static_cast<std::size_t>(grid.size())),
+      edges_from_(static_cast<std::size_t>(grid.size())) {}
 
 void FocalSpaceTimeSearch::push_focal(int id) {
   const Node& x = nodes_[static_cast<std::size_t>(id)];
@@ -80,16 +83,21 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
   // The constraints, and the time T after which nothing changes.
   int last = std::max(soft.settle_time(), constraints.finish_after + 1);
   int earliest_finish = constraints.finish_after + 1;
-  std::unordered_set<std::uint64_t> vertex, edge;
   const auto cells = static_cast<std::uint64_t>(grid_.size());
+  for (const Cell c : constrained_cells_) {
+    vertex_times_[static_cast<std::size_t>(c)].clear();
+    edges_from_[static_cast<std::size_t>(c)].clear();
+  }
+  constrained_cells_.clear();
   for (const auto& [c, t] : constraints.vertex) {
-    vertex.insert(static_cast<std::uint64_t>(c) << 32 | static_cast<std::uint32_t>(t));
+    vertex_times_[static_cast<std::size_t>(c)].push_back(t);
+    constrained_cells_.push_back(c);
     last = std::max(last, t);
     if (c == goal) earliest_finish = std::max(earliest_finish, t + 1);
   }
   for (const auto& [from, to, t] : constraints.edge) {
-    edge.insert((static_cast<std::uint64_t>(from) * cells + static_cast<std::uint64_t>(to)) << 32 |
-                static_cast<std::uint32_t>(t));
+    edges_from_[static_cast<std::size_t>(from)].emplace_back(to, t);
+    constrained_cells_.push_back(from);
     last = std::max(last, t + 1);
   }
   std::vector<Cell> banned_cells;
@@ -120,13 +128,11 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
   const auto h = [&](Cell c, int t) { return std::max(dist_(c, goal), earliest_finish - t); };
   const auto allowed = [&](Cell from, Cell to, int t) {  // the step t -> t+1
     if (t + 1 >= banned_from_[static_cast<std::size_t>(to)]) return false;
-    if (!vertex.empty() &&
-        vertex.count(static_cast<std::uint64_t>(to) << 32 | static_cast<std::uint32_t>(t + 1)))
-      return false;
-    return from == to || edge.empty() ||
-           !edge.count((static_cast<std::uint64_t>(from) * cells + static_cast<std::uint64_t>(to))
-                           << 32 |
-                       static_cast<std::uint32_t>(t));
+    for (const int vt : vertex_times_[static_cast<std::size_t>(to)])
+      if (vt == t + 1) return false;
+    for (const auto& [et, etime] : edges_from_[static_cast<std::size_t>(from)])
+      if (et == to && etime == t && from != to) return false;
+    return true;
   };
   // Conflicts of finishing at `goal` at t: another robot there later.
   const auto finish_conflicts = [&](int t) {

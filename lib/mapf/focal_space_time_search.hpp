@@ -88,7 +88,11 @@ class FocalSpaceTimeSearch {
   std::vector<int> flat_values_;
   std::uint32_t stamp_ = 0;
   std::vector<int> banned_from_;  // per cell: the time from which from_time forbids it
-  int bound_ = 0;                 // floor(w * f_min): FOCAL holds the open nodes with f <= bound
+  // Per cell, the constraint times: vertex (at the cell) and edge (leaving it, with the target).
+  std::vector<std::vector<int>> vertex_times_;
+  std::vector<std::vector<std::pair<Cell, int>>> edges_from_;
+  std::vector<Cell> constrained_cells_;
+  int bound_ = 0;  // floor(w * f_min): FOCAL holds the open nodes with f <= bound
   std::int64_t expansions_ = 0;
 };
 
