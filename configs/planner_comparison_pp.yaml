@@ -1,0 +1,16 @@
+# The paper's PBS-vs-ECBS claim (Section IV-D; issue 11), one of three configs that differ only in
+# the planner (pbs / ecbs / pp), since the planner is one top-level key per config, not a sweep
+# dimension: M2M and M2M-wSKU on the three 27x50 layouts at 30% inventory density, 40 robots,
+# 8 simulated hours, 5 seeds, every planner at its defaults (1 s of wall time per call).
+# Reproduce: build/bin/m2m run configs/planner_comparison_pp.yaml
+name: planner-comparison-pp
+output: results/planners/lifelong_pp.json
+seeds: 5
+ticks: 28800
+sweep:
+  map: [restricted, open_top, open]
+  density: [0.3]
+  agents: [40]
+  method: [m2m, m2m-wsku]
+planner: pp
+tasks: {release_per_tick: 4, max_active: 120, skus: 30}
