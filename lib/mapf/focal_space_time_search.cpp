@@ -43,33 +43,6 @@ void FocalSpaceTimeSearch::open_node(int id) {
   if (f <= bound_) push_focal(id);
 }
 
-void FocalSpaceTimeSearch::reset_index(std::uint64_t key_space) {
-  constexpr std::uint64_t kMaxFlat = std::uint64_t{1} << 23;
-  flat_ = key_space <= kMaxFlat;
-  index_.clear();
-  if (!flat_) return;
-  if (flat_stamps_.size() < key_space) {
-    const std::size_t size = std::max<std::size_t>(key_space, 2 * flat_stamps_.size());
-    flat_stamps_.assign(size, 0);
-    flat_values_.assign(size, -1);
-    stamp_ = 0;
-  }
-  if (++stamp_ == 0) {  // wrapped: clear once
-    std::fill(flat_stamps_.begin(), flat_stamps_.end(), 0);
-    stamp_ = 1;
-  }
-}
-
-int& FocalSpaceTimeSearch::slot(std::uint64_t key) {
-  if (!flat_) return index_.try_emplace(key, -1).first->second;
-  const auto k = static_cast<std::size_t>(key);
-  if (flat_stamps_[k] != stamp_) {
-    flat_stamps_[k] = stamp_;
-    flat_values_[k] = -1;
-  }
-  return flat_values_[k];
-}
-
 FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
                                           const AgentConstraints& constraints,
                                           const ReservationTable& soft, double w,
@@ -118,7 +91,7 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
   } unban{banned_from_, banned_cells};
   if (goal_banned || banned_from_[static_cast<std::size_t>(start)] <= 0) return {};
   const int merged = last + 1;
-  reset_index(static_cast<std::uint64_t>(merged + 1) * cells * 2);
+  index_.reset(static_cast<std::uint64_t>(merged + 1) * cells * 2);
   const auto key = [&](Cell c, int t, bool finish) {
     return ((static_cast<std::uint64_t>(c) * static_cast<std::uint64_t>(merged + 1) +
              static_cast<std::uint64_t>(std::min(t, merged)))
@@ -145,7 +118,7 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
   int open_total = 0;
   const auto add = [&](Cell c, int t, int f, int conflicts, int parent, bool finish) {
     const std::uint64_t k = key(c, t, finish);
-    int& index = slot(k);
+    int& index = *index_.slot(k);
     if (index >= 0) {
       Node& old = nodes_[static_cast<std::size_t>(index)];
       if (old.t < t || (old.t == t && (old.closed || old.conflicts <= conflicts))) return;

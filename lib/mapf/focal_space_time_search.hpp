@@ -21,7 +21,6 @@
 #include <cstdint>
 #include <limits>
 #include <tuple>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -29,6 +28,7 @@
 #include "grid/grid.hpp"
 #include "mapf/planner.hpp"
 #include "mapf/reservation_table.hpp"
+#include "mapf/state_index.hpp"
 #include "util/budget.hpp"
 
 namespace m2m {
@@ -71,10 +71,6 @@ class FocalSpaceTimeSearch {
   };
   void open_node(int id);
   void push_focal(int id);
-  // The node index of a state key: a flat stamped array when the key space is small (the 27x50
-  // and 61x100 maps), a hash map otherwise; cleared per search.
-  void reset_index(std::uint64_t key_space);
-  int& slot(std::uint64_t key);
 
   const Grid& grid_;
   const DistanceTable& dist_;
@@ -82,11 +78,7 @@ class FocalSpaceTimeSearch {
   std::vector<FocalItem> focal_;
   std::vector<std::vector<int>> buckets_;  // open node ids by f (closed ones skipped lazily)
   std::vector<int> open_count_;            // open nodes by f
-  std::unordered_map<std::uint64_t, int> index_;
-  bool flat_ = false;
-  std::vector<std::uint32_t> flat_stamps_;
-  std::vector<int> flat_values_;
-  std::uint32_t stamp_ = 0;
+  StateIndex index_;
   std::vector<int> banned_from_;  // per cell: the time from which from_time forbids it
   // Per cell, the constraint times: vertex (at the cell) and edge (leaving it, with the target).
   std::vector<std::vector<int>> vertex_times_;

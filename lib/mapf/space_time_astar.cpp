@@ -6,21 +6,8 @@
 
 namespace m2m {
 
-namespace {
-
-constexpr std::uint64_t kEmptyKey = ~std::uint64_t{0};
-
-std::uint64_t mix(std::uint64_t x) {
-  x ^= x >> 33;
-  x *= 0xff51afd7ed558ccdULL;
-  x ^= x >> 33;
-  return x;
-}
-
-}  // namespace
-
 SpaceTimeAStar::SpaceTimeAStar(const Grid& grid, const DistanceTable& dist)
-    : grid_(grid), dist_(dist), keys_(1024, kEmptyKey), values_(1024, -1) {}
+    : grid_(grid), dist_(dist) {}
 
 void SpaceTimeAStar::push(int node) {
   const Node& x = nodes_[static_cast<std::size_t>(node)];
@@ -40,63 +27,6 @@ int SpaceTimeAStar::pop() {
   const int n = heap_.back().node;
   heap_.pop_back();
   return n;
-}
-
-void SpaceTimeAStar::reset_index(std::uint64_t key_space) {
-  constexpr std::uint64_t kMaxFlat = std::uint64_t{1} << 22;
-  flat_ = key_space <= kMaxFlat;
-  if (flat_) {
-    if (flat_stamps_.size() < key_space) {
-      const std::size_t size = std::max<std::size_t>(key_space, 2 * flat_stamps_.size());
-      flat_stamps_.assign(size, 0);
-      flat_values_.assign(size, -1);
-      stamp_ = 0;
-    }
-    if (++stamp_ == 0) {  // wrapped: clear once
-      std::fill(flat_stamps_.begin(), flat_stamps_.end(), 0);
-      stamp_ = 1;
-    }
-    return;
-  }
-  for (const std::size_t s : used_slots_) keys_[s] = kEmptyKey;
-  used_slots_.clear();
-}
-
-int* SpaceTimeAStar::slot(std::uint64_t key) {
-  if (flat_) {
-    const auto k = static_cast<std::size_t>(key);
-    if (flat_stamps_[k] != stamp_) {
-      flat_stamps_[k] = stamp_;
-      flat_values_[k] = -1;
-    }
-    return &flat_values_[k];
-  }
-  if (used_slots_.size() * 2 >= keys_.size()) {
-    // Grow and rehash.
-    std::vector<std::uint64_t> old_keys(keys_.size() * 2, kEmptyKey);
-    std::vector<int> old_values(values_.size() * 2, -1);
-    old_keys.swap(keys_);
-    old_values.swap(values_);
-    std::vector<std::size_t> old_used;
-    old_used.swap(used_slots_);
-    const std::size_t mask = keys_.size() - 1;
-    for (const std::size_t s : old_used) {
-      std::size_t i = mix(old_keys[s]) & mask;
-      while (keys_[i] != kEmptyKey) i = (i + 1) & mask;
-      keys_[i] = old_keys[s];
-      values_[i] = old_values[s];
-      used_slots_.push_back(i);
-    }
-  }
-  const std::size_t mask = keys_.size() - 1;
-  std::size_t i = mix(key) & mask;
-  while (keys_[i] != kEmptyKey && keys_[i] != key) i = (i + 1) & mask;
-  if (keys_[i] == kEmptyKey) {
-    keys_[i] = key;
-    values_[i] = -1;
-    used_slots_.push_back(i);
-  }
-  return &values_[i];
 }
 
 void SpaceTimeAStar::compute_latest(Cell goal, const ReservationTable& hard) {
@@ -169,7 +99,7 @@ Path SpaceTimeAStar::find_path(Cell start, Cell goal, const ReservationTable& ha
   if (window != kNoWindow) settle = hard.empty() && soft.empty() ? 0 : window;
   const int merged = settle + 1;  // times > settle are merged into this one
   const std::uint64_t stride = static_cast<std::uint64_t>(merged) + 1;
-  reset_index(stride * static_cast<std::uint64_t>(grid_.size()));
+  index_.reset(stride * static_cast<std::uint64_t>(grid_.size()));
   // The robot may finish at t only if no hard robot is at the goal at any time in [t, window].
   const int last_hard_at_goal = hard.last_occupied(goal, window);
   if (last_hard_at_goal == ReservationTable::kForever) return {};  // one rests there forever
@@ -187,14 +117,14 @@ Path SpaceTimeAStar::find_path(Cell start, Cell goal, const ReservationTable& ha
   };
   nodes_.push_back({start, 0, h0, 0, -1});
   closed_.push_back(0);
-  *slot(key(start, 0)) = 0;
+  *index_.slot(key(start, 0)) = 0;
   push(0);
   std::array<Cell, 4> nb;
   std::int64_t local_expansions = 0;
   while (!heap_.empty()) {
     const int id = pop();
     const Node node = nodes_[static_cast<std::size_t>(id)];
-    int* best = slot(key(node.cell, node.t));
+    int* best = index_.slot(key(node.cell, node.t));
     if (*best != id || closed_[static_cast<std::size_t>(id)]) continue;  // stale heap entry
     closed_[static_cast<std::size_t>(id)] = 1;
     if (node.cell == goal && node.t >= earliest_finish) {
@@ -224,7 +154,7 @@ Path SpaceTimeAStar::find_path(Cell start, Cell goal, const ReservationTable& ha
           if (c != node.cell) conflicts += soft.edge_count(node.cell, c, node.t);
         }
       }
-      int* s = slot(key(c, nt));
+      int* s = index_.slot(key(c, nt));
       if (*s >= 0) {
         const Node& old = nodes_[static_cast<std::size_t>(*s)];
         if (closed_[static_cast<std::size_t>(*s)] || old.t < nt ||

@@ -27,6 +27,7 @@
 #include "grid/grid.hpp"
 #include "mapf/planner.hpp"
 #include "mapf/reservation_table.hpp"
+#include "mapf/state_index.hpp"
 #include "util/budget.hpp"
 
 namespace m2m {
@@ -61,10 +62,6 @@ class SpaceTimeAStar {
   };
   void push(int node);
   int pop();
-  // Closed/open index on (cell, time) keys: a flat stamped array when cells x time layers is
-  // small (the 27x50 maps), open addressing otherwise; cleared per search.
-  void reset_index(std::uint64_t key_space);
-  int* slot(std::uint64_t key);
   // Fills latest_ for `goal` (see above).
   void compute_latest(Cell goal, const ReservationTable& hard);
 
@@ -73,13 +70,7 @@ class SpaceTimeAStar {
   std::vector<Node> nodes_;
   std::vector<HeapItem> heap_;
   std::vector<char> closed_;
-  std::vector<std::uint64_t> keys_;
-  std::vector<int> values_;
-  std::vector<std::size_t> used_slots_;
-  bool flat_ = false;
-  std::vector<int> flat_values_;
-  std::vector<std::uint32_t> flat_stamps_;
-  std::uint32_t stamp_ = 0;
+  StateIndex index_;  // closed/open index on (cell, time) keys
   std::vector<int> latest_, blocked_from_;
   std::vector<std::pair<int, Cell>> latest_heap_;
   std::vector<Cell> bfs_queue_;
