@@ -1,7 +1,7 @@
 // ECBS (mapf/ecbs.hpp) and its plugin: hand-checked optimal instances (a swap through a corridor
 // pocket, target conflicts), on hundreds of random tiny instances every returned plan valid,
 // cost <= w x lower bound, lower bound <= the optimum, and with w = 1 the optimum itself (the
-// joint-state oracle of soc_oracle.hpp); the w parameter's range.
+// joint-state oracle of tiny_mapf.hpp); the w parameter's range.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <limits>
@@ -11,7 +11,7 @@
 #include "mapf/ecbs.hpp"
 #include "mapf/ecbs_planner.hpp"
 #include "mapf/plan_validation.hpp"
-#include "soc_oracle.hpp"
+#include "tiny_mapf.hpp"
 #include "util/input_error.hpp"
 #include "util/rng.hpp"
 
@@ -81,25 +81,10 @@ TEST_CASE("ECBS on random tiny instances: valid, within w of its bound, optimal 
     const int agents = k % 3 == 0 ? 3 : 2;
     const int h = static_cast<int>(m2m::uniform_int(rng, 2, 3));
     const int w = static_cast<int>(m2m::uniform_int(rng, 3, agents == 3 ? 4 : 5));
-    std::vector<std::string> rows(static_cast<std::size_t>(h), std::string(w, '.'));
-    for (auto& row : rows)
-      for (char& ch : row)
-        if (m2m::uniform_real(rng) < 0.2) ch = '@';
-    const m2m::Grid g = m2m::test::grid_from_rows(rows);
-    std::vector<Cell> free;
-    for (Cell c = 0; c < g.size(); ++c)
-      if (g.passable(c)) free.push_back(c);
-    if (static_cast<int>(free.size()) < agents + 1) continue;
-    std::vector<Cell> starts, goals;
-    const auto draw = [&](std::vector<Cell>& out) {
-      while (static_cast<int>(out.size()) < agents) {
-        const Cell c = free[static_cast<std::size_t>(
-            m2m::uniform_int(rng, 0, static_cast<std::int64_t>(free.size()) - 1))];
-        if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
-      }
-    };
-    draw(starts);
-    draw(goals);
+    const m2m::test::TinyInstance instance = m2m::test::random_tiny_instance(rng, agents, h, w);
+    if (instance.starts.empty()) continue;
+    const m2m::Grid& g = instance.grid;
+    const std::vector<Cell>&starts = instance.starts, &goals = instance.goals;
     const long long optimum = m2m::test::optimal_soc(g, starts, goals);
     INFO("instance " << k << ": " << agents << " robots, optimum " << optimum);
     for (const double weight : {1.0, 1.5}) {

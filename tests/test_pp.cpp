@@ -1,6 +1,6 @@
 // Prioritized planning with random restarts (mapf/prioritized_planning.hpp) and the `pp` plugin:
 // a target conflict that the fixed first order cannot solve and a restart can; on random tiny
-// instances every plan valid and never cheaper than the optimum (soc_oracle.hpp); the same seed
+// instances every plan valid and never cheaper than the optimum (tiny_mapf.hpp); the same seed
 // gives the same plans; the deadlock fallback's substitute goals; the plugin's parameters.
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -12,7 +12,7 @@
 #include "mapf/plan_validation.hpp"
 #include "mapf/pp_planner.hpp"
 #include "mapf/prioritized_planning.hpp"
-#include "soc_oracle.hpp"
+#include "tiny_mapf.hpp"
 #include "util/input_error.hpp"
 #include "util/rng.hpp"
 
@@ -54,23 +54,10 @@ TEST_CASE("pp on random tiny instances: valid, never below the optimum, reproduc
   int solved = 0;
   for (int k = 0; k < 300; ++k) {
     const int agents = k % 3 == 0 ? 3 : 2;
-    std::vector<std::string> rows(3, std::string(4, '.'));
-    for (auto& row : rows)
-      for (char& ch : row)
-        if (m2m::uniform_real(rng) < 0.2) ch = '@';
-    const m2m::Grid g = m2m::test::grid_from_rows(rows);
-    std::vector<Cell> free;
-    for (Cell c = 0; c < g.size(); ++c)
-      if (g.passable(c)) free.push_back(c);
-    std::vector<Cell> starts = free, goals = free;
-    for (auto* v : {&starts, &goals}) {  // a seeded partial shuffle: distinct cells
-      for (std::size_t i = 0; i < static_cast<std::size_t>(agents); ++i)
-        std::swap(
-            (*v)[i],
-            (*v)[static_cast<std::size_t>(m2m::uniform_int(
-                rng, static_cast<std::int64_t>(i), static_cast<std::int64_t>(v->size()) - 1))]);
-      v->resize(static_cast<std::size_t>(agents));
-    }
+    const m2m::test::TinyInstance instance = m2m::test::random_tiny_instance(rng, agents, 3, 4);
+    if (instance.starts.empty()) continue;
+    const m2m::Grid& g = instance.grid;
+    const std::vector<Cell>&starts = instance.starts, &goals = instance.goals;
     const m2m::DistanceTable dist(g);
     const m2m::PlanningProblem problem{&g, &dist, starts, goals};
     const m2m::PlanResult a = first->plan(problem, budget), b = second->plan(problem, budget);

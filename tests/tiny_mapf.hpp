@@ -1,4 +1,6 @@
 #pragma once
+// Tiny random MAPF instances and their optimal sum of costs, for the planners' tests.
+//
 // The optimal sum of costs of a tiny MAPF instance by Dijkstra over joint states, an oracle for
 // the planners' tests (ECBS with w = 1 must match it; no planner may beat it). Conventions of
 // mapf/planner.hpp: a robot's cost is the time of its last arrival at its goal, after which it
@@ -7,16 +9,46 @@
 // robot to a neighbour or nowhere, without vertex or swap conflicts, and costs one per robot
 // not resting; a robot on its goal may begin its rest at no cost. 3 robots on 12 cells is about
 // 14,000 states.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
 #include <queue>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
 #include "grid/grid.hpp"
+#include "grid_fixture.hpp"
+#include "util/rng.hpp"
 
 namespace m2m::test {
+
+struct TinyInstance {
+  Grid grid;
+  std::vector<Cell> starts, goals;  // empty when the grid has too few passable cells
+};
+
+// An h x w grid, each cell an obstacle with probability 0.2, and `agents` robots with distinct
+// starts and distinct goals on passable cells, drawn from `rng`.
+inline TinyInstance random_tiny_instance(Rng& rng, int agents, int h, int w) {
+  std::vector<std::string> rows(static_cast<std::size_t>(h), std::string(w, '.'));
+  for (auto& row : rows)
+    for (char& ch : row)
+      if (uniform_real(rng) < 0.2) ch = '@';
+  TinyInstance out{grid_from_rows(rows), {}, {}};
+  std::vector<Cell> free;
+  for (Cell c = 0; c < out.grid.size(); ++c)
+    if (out.grid.passable(c)) free.push_back(c);
+  if (static_cast<int>(free.size()) < agents + 1) return out;
+  for (auto* v : {&out.starts, &out.goals})
+    while (static_cast<int>(v->size()) < agents) {
+      const Cell c = free[static_cast<std::size_t>(
+          uniform_int(rng, 0, static_cast<std::int64_t>(free.size()) - 1))];
+      if (std::find(v->begin(), v->end(), c) == v->end()) v->push_back(c);
+    }
+  return out;
+}
 
 // -1 when the goals cannot be reached.
 inline long long optimal_soc(const Grid& grid, const std::vector<Cell>& starts,
