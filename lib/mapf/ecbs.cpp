@@ -131,14 +131,18 @@ class EcbsSearch {
       }
   }
 
-  // The number of conflicting robot pairs of paths_ and the earliest conflict, by one sweep over
-  // time (after the longest path everything rests, so nothing new can conflict).
+  // The number of conflicting robot pairs of paths_ and the conflict to split, by one sweep over
+  // time (after the longest path everything rests, so nothing new can conflict): the earliest
+  // target conflict if there is one, else the earliest conflict. Target conflicts first halved
+  // the nodes on the 27x50 restricted map and solved an instance plain earliest-first did not
+  // in 60 s (results/planners/one_shot_ecbs_pp.md): a robot resting in a 1-wide aisle blocks
+  // every robot that must pass, and one length constraint removes all those conflicts at once.
   std::pair<int, Conflict> analyse() {
     int longest = 0;
     for (const Path* p : paths_) longest = std::max(longest, static_cast<int>(p->size()) - 1);
     std::vector<std::uint64_t> pairs;
     Conflict first;
-    bool found = false;
+    bool found = false, found_target = false;
     const auto record = [&](int x, int y) {
       pairs.push_back(static_cast<std::uint64_t>(std::min(x, y)) << 32 |
                       static_cast<std::uint32_t>(std::max(x, y)));
@@ -156,16 +160,17 @@ class EcbsSearch {
         if (stamp[ci] == now) {
           const int j = occupant[ci];
           record(j, i);
-          if (!found) {
-            found = true;
+          if (!found_target) {
             const int rest_j = static_cast<int>(paths_[static_cast<std::size_t>(j)]->size()) - 1;
             const int rest_i = static_cast<int>(p.size()) - 1;
-            if (t >= rest_j)
-              first = {Conflict::Kind::kTarget, j, i, c, -1, t};
-            else if (t >= rest_i)
-              first = {Conflict::Kind::kTarget, i, j, c, -1, t};
-            else
+            if (t >= rest_j || t >= rest_i) {
+              found = found_target = true;
+              first = t >= rest_j ? Conflict{Conflict::Kind::kTarget, j, i, c, -1, t}
+                                  : Conflict{Conflict::Kind::kTarget, i, j, c, -1, t};
+            } else if (!found) {
+              found = true;
               first = {Conflict::Kind::kVertex, j, i, c, -1, t};
+            }
           }
           continue;
         }

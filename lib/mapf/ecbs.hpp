@@ -8,10 +8,10 @@
 // robots' low-level lower bounds, its cost the sum of their path costs. OPEN is ordered by LB;
 // FOCAL holds the open nodes with cost <= w * min LB and is ordered by the number of conflicting
 // robot pairs, then cost. The node popped from FOCAL is checked: without conflicts it is the
-// solution; otherwise its earliest conflict splits it into two children, each adding one
-// constraint to one robot, which is replanned by the low level (mapf/focal_space_time_search.hpp,
-// a focal search with the same w against the other robots' paths). A child whose robot has no
-// path is dropped.
+// solution; otherwise its earliest target conflict (else its earliest conflict) splits it into two
+// children, each adding one constraint to one robot, which is replanned by the low level
+// (mapf/focal_space_time_search.hpp, a focal search with the same w against the other robots'
+// paths). A child whose robot has no path is dropped.
 //
 // Conflicts and their constraints (goal holding exact: a robot rests at its goal from the end of
 // its path on):
