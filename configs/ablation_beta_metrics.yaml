@@ -12,7 +12,7 @@ sweep:
   map: [restricted]
   density: [0.3, 0.9]
   agents: [40]
-  method: [m2m, m2m@beta1, lns-pbs]
+  method: [m2m, lns-pbs, m2m@beta1]
 planner: pbs
 tasks: {release_per_tick: 4, max_active: 120, skus: 30}
 methods:

@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "statistics.hpp"
 #include "util/input_error.hpp"
 
 namespace m2m {
@@ -17,21 +18,6 @@ namespace {
 
 nlohmann::json stats(const RunningStats& s) {
   return {{"mean", s.mean()}, {"std", s.std()}, {"max", s.max()}};
-}
-
-double mean_of(const std::vector<double>& v) {
-  double sum = 0;
-  for (double x : v) sum += x;
-  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
-}
-
-// Sample standard deviation (n - 1), as reported over seeds in the paper's tables.
-double std_of(const std::vector<double>& v) {
-  if (v.size() < 2) return 0.0;
-  const double m = mean_of(v);
-  double ss = 0;
-  for (double x : v) ss += (x - m) * (x - m);
-  return std::sqrt(ss / static_cast<double>(v.size() - 1));
 }
 
 double median_of(std::vector<double> v) {
@@ -43,13 +29,17 @@ double median_of(std::vector<double> v) {
 
 }  // namespace
 
-const std::vector<std::string>& explanatory_metrics() {
-  static const std::vector<std::string> paths{
-      "/utilization/moving_loaded",    "/utilization/moving_empty",
-      "/utilization/waiting_busy",     "/utilization/idle",
-      "/release_to_pickup_ticks/mean", "/pickup_to_drop_ticks/mean",
-      "/committed_not_nearest_share",  "/reassignments_per_task"};
-  return paths;
+const std::vector<ExplanatoryMetric>& explanatory_metrics() {
+  static const std::vector<ExplanatoryMetric> metrics{
+      {"/utilization/moving_loaded", "util_moving_loaded"},
+      {"/utilization/moving_empty", "util_moving_empty"},
+      {"/utilization/waiting_busy", "util_waiting_busy"},
+      {"/utilization/idle", "util_idle"},
+      {"/release_to_pickup_ticks/mean", "release_to_pickup_ticks"},
+      {"/pickup_to_drop_ticks/mean", "pickup_to_drop_ticks"},
+      {"/committed_not_nearest_share", "committed_not_nearest_share"},
+      {"/reassignments_per_task", "reassignments_per_task"}};
+  return metrics;
 }
 
 nlohmann::json run_entry(const RunSpec& spec, const std::string& planner, const RunMetrics& m,
@@ -133,22 +123,23 @@ nlohmann::json aggregate_tables(const nlohmann::json& runs) {
     it->second.throughput.push_back(r.at("throughput_per_min").get<double>());
     it->second.alloc_mean.push_back(r.at("alloc_time_s").at("mean").get<double>());
     if (r.contains("utilization"))
-      for (const auto& path : explanatory_metrics())
-        it->second.explain[path].push_back(r.at(nlohmann::json::json_pointer(path)).get<double>());
+      for (const auto& e : explanatory_metrics())
+        it->second.explain[e.pointer].push_back(
+            r.at(nlohmann::json::json_pointer(e.pointer)).get<double>());
   }
   nlohmann::json tables = nlohmann::json::array();
   for (const auto& k : order) {
     const Group& g = groups[k];
     nlohmann::json t = g.head;
     t["runs"] = g.throughput.size();
-    t["throughput_per_min"] = {{"mean", mean_of(g.throughput)},
+    t["throughput_per_min"] = {{"mean", mean(g.throughput)},
                                {"median", median_of(g.throughput)},
-                               {"std", std_of(g.throughput)}};
-    t["alloc_time_s"] = {{"mean", mean_of(g.alloc_mean)}, {"std", std_of(g.alloc_mean)}};
+                               {"std", sample_std(g.throughput)}};
+    t["alloc_time_s"] = {{"mean", mean(g.alloc_mean)}, {"std", sample_std(g.alloc_mean)}};
     if (!g.explain.empty()) {  // means over the runs that have them (older runs do not)
       t["explained_runs"] = g.explain.begin()->second.size();
       for (const auto& [path, values] : g.explain)
-        t[nlohmann::json::json_pointer(path)] = mean_of(values);
+        t[nlohmann::json::json_pointer(path)] = mean(values);
     }
     tables.push_back(t);
   }

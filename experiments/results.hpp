@@ -17,8 +17,13 @@ inline constexpr const char* kResultsSchema = "m2m.results.v1";
 nlohmann::json run_entry(const RunSpec& spec, const std::string& planner, const RunMetrics& m,
                          const std::string& error = "");
 
-// The explanatory metrics of a run entry (issue 14), as JSON pointers, in table order.
-const std::vector<std::string>& explanatory_metrics();
+// The explanatory metrics of a run entry (issue 14), in table order: the JSON pointer of the
+// field (the same in a run and in a table row) and its CSV column name.
+struct ExplanatoryMetric {
+  std::string pointer;
+  std::string column;
+};
+const std::vector<ExplanatoryMetric>& explanatory_metrics();
 
 // Aggregation per (map, density, agents, method) over the successful runs, in first-seen order:
 // runs, throughput per minute (mean, median, std), allocation time per call (mean, std), and

@@ -53,22 +53,12 @@ std::string mean_with_ci(const nlohmann::json& t) {
   return std::isnan(half) ? m : m + " ± " + fixed(half, 2);
 }
 
-// Column names of the explanatory metrics (results.hpp explanatory_metrics(), same order).
-const std::vector<std::string>& explanatory_columns() {
-  static const std::vector<std::string> names{
-      "util_moving_loaded",          "util_moving_empty",
-      "util_waiting_busy",           "util_idle",
-      "release_to_pickup_ticks",     "pickup_to_drop_ticks",
-      "committed_not_nearest_share", "reassignments_per_task"};
-  return names;
-}
-
 // A row's explanatory metrics as text (shares with 3 decimals, ticks with 1), or "" when absent.
 std::vector<std::string> explanatory_cells(const nlohmann::json& t) {
   std::vector<std::string> out;
-  for (const std::string& path : explanatory_metrics()) {
-    const nlohmann::json::json_pointer p(path);
-    const bool ticks = path.find("ticks") != std::string::npos;
+  for (const auto& e : explanatory_metrics()) {
+    const nlohmann::json::json_pointer p(e.pointer);
+    const bool ticks = e.pointer.find("ticks") != std::string::npos;
     out.push_back(t.contains(p) ? fixed(t[p].get<double>(), ticks ? 1 : 3) : "");
   }
   return out;
@@ -172,7 +162,7 @@ std::string format_tables(const nlohmann::json& results, const std::string& form
     out << "map,density,agents,method,runs,throughput_mean,throughput_median,throughput_std,"
            "alloc_ms_mean,alloc_ms_std"
         << (any_paper ? ",paper_throughput" : "") << ",throughput_ci95,explained_runs";
-    for (const auto& c : explanatory_columns()) out << "," << c;
+    for (const auto& e : explanatory_metrics()) out << "," << e.column;
     out << "\n";
   } else {
     out << "| map | density | agents | method | runs | throughput/min mean | median | std | "
