@@ -182,7 +182,7 @@ merged_path, local_path, parts_dir, shards = sys.argv[1], sys.argv[2], sys.argv[
 
 def without_timings(doc):
     for run in doc.get("runs", []):
-        for key in ("alloc_time_s", "plan_time_s", "wall_time_s"):
+        for key in ("alloc_time_s", "plan_time_s", "wall_time_s", "phase_time_s"):
             run.pop(key, None)
     for table in doc.get("tables", []):
         table.pop("alloc_time_s", None)
