@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 
 namespace m2m {
 
@@ -19,10 +20,22 @@ std::pair<int, int> Sipp::intervals_of(Cell c, const ReservationTable& hard, int
     cell_first_[ci] = static_cast<int>(intervals_.size());
     hard.safe_intervals(c, window, intervals_);
     cell_count_[ci] = static_cast<int>(intervals_.size()) - cell_first_[ci];
-    best_.resize(intervals_.size(), -1);
+    best_.resize(2 * intervals_.size(), -1);
   }
   return {cell_first_[ci], cell_count_[ci]};
 }
+
+namespace {
+constexpr int kNever = std::numeric_limits<int>::max();
+std::size_t slot_of(int interval, int visit) {
+  return 2 * static_cast<std::size_t>(interval) + (visit == kNever ? 1 : 0);
+}
+// The heap's tie-break after f: the first goal visit, then the conflicts (clamped to share the
+// heap's 21-bit field; beyond the clamp the ties are arbitrary, the cost is still optimal).
+int rank(int visit, int conflicts) {
+  return (std::min(visit, 1023) << 11) | std::min(conflicts, 2047);
+}
+}  // namespace
 
 Path Sipp::search(Cell start, Cell goal, const ReservationTable& hard, const ReservationTable& soft,
                   int window, const Stopwatch* clock, double time_limit_s) {
@@ -47,17 +60,17 @@ Path Sipp::search(Cell start, Cell goal, const ReservationTable& hard, const Res
   const auto [start_first, start_count] = intervals_of(start, hard, window);
   if (start_count == 0 || intervals_[static_cast<std::size_t>(start_first)].lo != 0) return {};
 
-  nodes_.push_back({start, start_first, 0, 0, -1});
+  const int start_visit = start == goal ? 0 : kNever;
+  nodes_.push_back({start, start_first, 0, 0, start_visit, -1});
   closed_.push_back(0);
-  best_[static_cast<std::size_t>(start_first)] = 0;
-  heap_.push(h0, 0, 0, 0);
+  best_[slot_of(start_first, start_visit)] = 0;
+  heap_.push(h0, rank(start_visit, 0), 0, 0);
   std::array<Cell, 4> nb;
   std::int64_t local_expansions = 0;
   while (!heap_.empty()) {
     const int id = heap_.pop();
     const Node node = nodes_[static_cast<std::size_t>(id)];
-    if (closed_[static_cast<std::size_t>(id)] ||
-        best_[static_cast<std::size_t>(node.interval)] != id)
+    if (closed_[static_cast<std::size_t>(id)] || best_[slot_of(node.interval, node.visit)] != id)
       continue;  // stale heap entry
     closed_[static_cast<std::size_t>(id)] = 1;
     const TimeInterval here = intervals_[static_cast<std::size_t>(node.interval)];
@@ -94,9 +107,21 @@ Path Sipp::search(Cell start, Cell goal, const ReservationTable& hard, const Res
         // Leaving at the last safe tick: a hard robot may be coming the other way.
         if (depart == here.hi && arrive <= window && hard.edge_count(node.cell, v, depart) > 0)
           continue;
-        const int old = best_[static_cast<std::size_t>(j)];
+        const int visit = v == goal ? std::min(node.visit, arrive) : node.visit;
+        // Dominance: an arrival no later, at a first goal visit no later (then fewer conflicts).
+        // An unvisited state never dominates a visited one: two slots per interval.
+        const int visited_old = best_[slot_of(j, 0)];
+        if (visited_old >= 0) {
+          const Node& o = nodes_[static_cast<std::size_t>(visited_old)];
+          if (closed_[static_cast<std::size_t>(visited_old)] || o.t < arrive ||
+              (o.t == arrive && o.visit < visit))
+            continue;
+        }
+        const int old = best_[slot_of(j, visit)];
         if (old >= 0 && (closed_[static_cast<std::size_t>(old)] ||
-                         nodes_[static_cast<std::size_t>(old)].t < arrive))
+                         nodes_[static_cast<std::size_t>(old)].t < arrive ||
+                         (nodes_[static_cast<std::size_t>(old)].t == arrive &&
+                          nodes_[static_cast<std::size_t>(old)].visit < visit)))
           continue;  // dominated, whatever its conflicts
         int conflicts = node.conflicts;
         if (!soft.empty()) {
@@ -107,13 +132,14 @@ Path Sipp::search(Cell start, Cell goal, const ReservationTable& hard, const Res
             conflicts += soft.vertex_count(v, arrive) + soft.edge_count(node.cell, v, depart);
         }
         if (old >= 0 && nodes_[static_cast<std::size_t>(old)].t == arrive &&
+            nodes_[static_cast<std::size_t>(old)].visit == visit &&
             nodes_[static_cast<std::size_t>(old)].conflicts <= conflicts)
           continue;
         const int nid = static_cast<int>(nodes_.size());
-        best_[static_cast<std::size_t>(j)] = nid;
-        nodes_.push_back({v, j, arrive, conflicts, id});
+        best_[slot_of(j, visit)] = nid;
+        nodes_.push_back({v, j, arrive, conflicts, visit, id});
         closed_.push_back(0);
-        heap_.push(arrive + h, conflicts, arrive, nid);
+        heap_.push(arrive + h, rank(visit, conflicts), arrive, nid);
       }
     }
   }

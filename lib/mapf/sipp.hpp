@@ -15,10 +15,18 @@
 // state popped is optimal and the cost equals space-time A*'s (the [sipp] oracle test checks it).
 // The number of states is the number of safe intervals, so an unreachable goal fails quickly.
 //
-// Soft conflicts (robots of no priority relation) only break ties: a transition counts the soft
-// robots met while waiting at u, at v on arrival and swapped with on the way, and a state keeps
-// its earliest arrival (the fewest conflicts among equal arrivals), so the count is a heuristic,
-// not the minimum over all shortest paths.
+// Ties among shortest paths. The simulation serves a robot on its FIRST visit of its goal, not at
+// the path's end (sim/simulation.cpp serve()), so of the shortest paths the one that first visits
+// the goal earliest is preferred: a state carries that visit time, and each safe interval keeps two
+// states, the earliest arrival that has visited the goal (ties: earlier visit, then fewer
+// conflicts) and the earliest that has not (an unvisited state never dominates a visited one, so
+// a path that passes the goal, steps aside for a hard robot and returns is kept). Keeping only the
+// earliest arrival lost 1-5% of lifelong throughput against the space-time A*, whose deep-first
+// tie-break reaches the goal early by itself (docs/PLANNERS.md). The earliest arrival per interval
+// is always kept, so the cost stays optimal. Soft conflicts (robots of no priority relation) break
+// the remaining ties: a transition counts the soft robots met while waiting at u, at v on arrival
+// and swapped with on the way, so the count is a heuristic, not the minimum over all shortest
+// paths.
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -45,6 +53,7 @@ class Sipp : public LowLevelSearch {
     int interval;  // index into intervals_
     int t;         // arrival time
     int conflicts;
+    int visit;  // first arrival at the goal, or max int
     int parent;
   };
   // The safe intervals of c in this search, computed on first use: [first, first + count) in
@@ -57,7 +66,7 @@ class Sipp : public LowLevelSearch {
   SearchHeap heap_;
   std::vector<char> closed_;             // by node
   std::vector<TimeInterval> intervals_;  // this search's safe intervals, grouped by cell
-  std::vector<int> best_;                // by interval: the node with the earliest arrival, or -1
+  std::vector<int> best_;  // by 2 * interval (+1: not visited the goal): earliest arrival, or -1
   std::vector<std::uint32_t> cell_stamp_;
   std::vector<int> cell_first_, cell_count_;
   std::uint32_t stamp_ = 0;
