@@ -88,8 +88,7 @@ TEST_CASE("SIPP waits inside a safe interval for a crossing robot", "[sipp]") {
 
 TEST_CASE("SIPP holds the goal: it finishes only after the last hard visit", "[sipp]") {
   // 3 x 4 open grid. Ours: (0,0) -> (0,1), distance 1. The hard robot walks through (0,1) at
-  // t = 4 and rests at (0,3): ours may finish at t = 5 at the earliest, and waiting at its start
-  // until then is free of conflicts.
+  // t = 4 and rests at (0,3): ours may finish at t = 5 at the earliest.
   Fixture f({"....", "....", "...."});
   const Path hard_path = {f.at(2, 3), f.at(2, 2), f.at(2, 1), f.at(1, 1),
                           f.at(0, 1), f.at(0, 2), f.at(0, 3)};
@@ -97,6 +96,9 @@ TEST_CASE("SIPP holds the goal: it finishes only after the last hard visit", "[s
   const Path p = f.sipp.find_path(f.at(0, 0), f.at(0, 1), f.hard, f.soft);
   REQUIRE(p.size() == 6);
   CHECK(p[4] == f.at(0, 0));
+  // Of the shortest paths, the one that visits the goal first: at t = 1, then it steps back to
+  // its start before the hard robot comes (the simulation serves on the first visit).
+  CHECK(p[1] == f.at(0, 1));
   CHECK(m2m::validate_plan(f.grid, {f.at(0, 0), f.at(2, 3)}, {f.at(0, 1), f.at(0, 3)},
                            {p, hard_path}, 0) == "");
   // Within a window of 3 the later visit is not seen: the direct step.
