@@ -337,10 +337,10 @@ TEST_CASE("pbs plugin: parameters, defaults and registration", "[pbs]") {
   CHECK(def->params()["window"] == 0);
   CHECK(def->params()["replan_every"] == 5);
   CHECK(def->params()["budget"]["time_limit_s"] == 1.0);
-  CHECK(def->params()["low_level"] == "astar");
+  CHECK(def->params()["low_level"] == "sipp");
   CHECK(def->params()["restarts"] == 0);
-  CHECK(registry.make("pbs", YAML::Load("{low_level: sipp}"), "cfg.yaml", "planner")
-            ->params()["low_level"] == "sipp");
+  CHECK(registry.make("pbs", YAML::Load("{low_level: astar}"), "cfg.yaml", "planner")
+            ->params()["low_level"] == "astar");
   CHECK_THROWS_WITH(
       registry.make("pbs", YAML::Load("{low_level: dijkstra}"), "cfg.yaml", "planner"),
       Catch::Contains("cfg.yaml:1") && Catch::Contains("planner.low_level") &&

@@ -22,7 +22,7 @@
 
 namespace m2m {
 
-// The low-level search: SIPP (sipp.hpp, as in the public PBS) or space-time A* (the default)
+// The low-level search: SIPP (sipp.hpp, the default, as in the public PBS) or space-time A*
 // (space_time_astar.hpp). Both return shortest paths under the same constraints.
 enum class PbsLowLevel { kSipp, kAStar };
 
@@ -32,7 +32,7 @@ enum class PbsConflictChoice { kLatest, kEarliest };
 
 struct PbsOptions {
   int window = 0;  // 0: full paths
-  PbsLowLevel low_level = PbsLowLevel::kAStar;
+  PbsLowLevel low_level = PbsLowLevel::kSipp;
   PbsConflictChoice conflict_choice = PbsConflictChoice::kLatest;
   // Searches again from a root planned in a shuffled order (seeded by `seed`) when the tree is
   // exhausted within the budget, at most this many times.

@@ -10,10 +10,7 @@ PbsParams read_pbs_params(ParamReader& reader) {
   reader.read("budget", p.budget);
   reader.read("window", p.window, 0, 1000000);
   reader.read("replan_every", p.replan_every, 1, 1000000);
-  // The default stays the low level the committed results were made with: SIPP is several times
-  // faster one-shot but its tie-breaking among equal-cost paths costs lifelong throughput
-  // (docs/DEPARTURES.md).
-  std::string low_level = "astar";
+  std::string low_level = "sipp";
   reader.read("low_level", low_level, {"sipp", "astar"});
   p.low_level = low_level == "astar" ? PbsLowLevel::kAStar : PbsLowLevel::kSipp;
   reader.read("restarts", p.restarts, 0, 1000000);

@@ -14,7 +14,7 @@ struct PbsParams {
   Budget budget{100000, 1.0};
   int window = 0;        // w: resolve conflicts only within w ticks (0: full paths, the paper's)
   int replan_every = 5;  // h: windowed mode replans every h ticks (ignored when window = 0)
-  PbsLowLevel low_level = PbsLowLevel::kAStar;  // `low_level: astar | sipp`
+  PbsLowLevel low_level = PbsLowLevel::kSipp;  // `low_level: sipp | astar`
   int restarts = 0;  // searches from a shuffled root after an exhausted tree (PbsOptions)
 };
 
