@@ -484,7 +484,8 @@
   }
   function loop(now) {
     if (!playing) return;
-    carry += ((now - lastTime) / 1000) * speed;
+    // A frame's timestamp can precede the performance.now() taken when playing started.
+    carry += (Math.max(0, now - lastTime) / 1000) * speed;
     lastTime = now;
     const steps = Math.floor(carry);
     if (steps > 0) {

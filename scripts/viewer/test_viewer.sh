@@ -61,10 +61,16 @@ chrome --enable-logging=stderr --v=0 --screenshot="$tmp/shot.png" \
 chrome --enable-logging=stderr --v=0 --dump-dom "file://$tmp/page.html#t=$tick&test=1" \
   >dom.html 2>>console.log || fail "chromium --dump-dom failed: $(tail -n 3 console.log)"
 # Playback: started from the URL, it must have moved on within a few seconds of virtual time.
-chrome --enable-logging=stderr --v=0 --virtual-time-budget=3000 --dump-dom \
-  "file://$tmp/page.html#t=0&test=1&play=1&speed=100" >played.html 2>>console.log ||
-  fail "chromium --dump-dom (playing) failed: $(tail -n 3 console.log)"
-played="$(sed -n 's/.*<pre id="m2m-played">\([0-9]*\)<.*/\1/p' played.html)"
+# Headless Chromium does not always run animation frames within a short virtual-time budget on a
+# loaded machine (seen once in a clean-clone run), so the budget doubles, up to three tries.
+played=""
+for budget in 3000 6000 12000; do
+  chrome --enable-logging=stderr --v=0 --virtual-time-budget="$budget" --dump-dom \
+    "file://$tmp/page.html#t=0&test=1&play=1&speed=100" >played.html 2>>console.log ||
+    fail "chromium --dump-dom (playing) failed: $(tail -n 3 console.log)"
+  played="$(sed -n 's/.*<pre id="m2m-played">\([0-9]*\)<.*/\1/p' played.html)"
+  [[ -n "$played" && "$played" -gt 0 ]] && break
+done
 [[ -n "$played" && "$played" -gt 0 ]] || fail "the page did not play (shown tick '${played}')"
 say "played from tick 0 to tick $played"
 # Chromium logs the page's console messages and uncaught exceptions as CONSOLE lines.
