@@ -42,7 +42,6 @@ class PbsSearch {
         n_(static_cast<int>(problem.starts.size())),
         words_((n_ + 63) / 64),
         window_(options.window > 0 ? options.window : LowLevelSearch::kNoWindow),
-        latest_(options.conflict_choice == PbsConflictChoice::kLatest),
         low_(options.low_level == PbsLowLevel::kSipp
                  ? std::unique_ptr<LowLevelSearch>(new Sipp(*problem.grid, *problem.dist))
                  : std::unique_ptr<LowLevelSearch>(
@@ -64,7 +63,7 @@ class PbsSearch {
     bool ok = true;
     for (int k = 0; k < n_ && ok; ++k)
       ok = replan(*root, order[static_cast<std::size_t>(k)], /*root=*/true);
-    if (ok && latest_)
+    if (ok)
       for (int a = 0; a < n_; ++a)
         for (int b = a + 1; b < n_; ++b)
           if (paths_conflict(*root->paths[static_cast<std::size_t>(a)],
@@ -78,7 +77,7 @@ class PbsSearch {
       tracker_.spend();
       ++result_.nodes;
       const auto conflict =
-          latest_ && !node->conflicts.empty() ? node->conflicts.back() : first_conflict(*node);
+          !node->conflicts.empty() ? node->conflicts.back() : first_conflict(*node);
       if (!conflict) {
         result_.success = true;
         for (const auto& p : node->paths) result_.paths.push_back(*p);
@@ -88,8 +87,7 @@ class PbsSearch {
       for (const auto& [hi, lo] : {*conflict, std::pair{conflict->second, conflict->first}}) {
         auto child = std::make_unique<Node>(*node);
         add_priority(*child, hi, lo);
-        if (latest_ ? update_plan_latest(*child, hi, lo) : update_plan(*child, lo))
-          children.push_back(std::move(child));
+        if (update_plan(*child, hi, lo)) children.push_back(std::move(child));
       }
       // Depth first, the cheaper child on top of the stack.
       std::stable_sort(children.begin(), children.end(),
@@ -125,35 +123,10 @@ class PbsSearch {
     }
   }
 
-  // Replans `lo`, then every robot below it that now conflicts with one above it, in topological
-  // order (a robot's rank, the size of its closure, grows strictly along the order).
-  bool update_plan(Node& node, int lo) {
-    std::vector<int> list;
-    for (int x = 0; x < n_; ++x)
-      if (x == lo || is_higher(node, lo, x)) list.push_back(x);
-    std::vector<int> ranks(static_cast<std::size_t>(n_));
-    for (const int x : list) ranks[static_cast<std::size_t>(x)] = rank(node, x);
-    std::stable_sort(list.begin(), list.end(), [&](int a, int b) {
-      return ranks[static_cast<std::size_t>(a)] < ranks[static_cast<std::size_t>(b)];
-    });
-    for (const int x : list) {
-      if (x != lo) {
-        bool collides = false;
-        for (int j = 0; j < n_ && !collides; ++j)
-          collides =
-              is_higher(node, j, x) && paths_conflict(*node.paths[static_cast<std::size_t>(x)],
-                                                      *node.paths[static_cast<std::size_t>(j)]);
-        if (!collides) continue;
-      }
-      if (!replan(node, x, /*root=*/false)) return false;
-    }
-    return true;
-  }
-
   // As in the public PBS: replans `lo` and the robots below `lo` that conflict with `hi` or a robot
   // above it, then, in topological order, every robot below a replanned one that now conflicts
   // with it, keeping node.conflicts up to date.
-  bool update_plan_latest(Node& node, int hi, int lo) {
+  bool update_plan(Node& node, int hi, int lo) {
     std::vector<std::pair<int, int>> queue;  // (rank, robot), a min-heap on rank
     std::vector<char> queued(static_cast<std::size_t>(n_), 0);
     auto enqueue = [&](int x) {
@@ -260,7 +233,6 @@ class PbsSearch {
   const PlanningProblem& problem_;
   Budget budget_;
   int n_, words_, window_;
-  bool latest_;
   std::unique_ptr<LowLevelSearch> low_;
   ReservationTable hard_, soft_;
   Stopwatch clock_;

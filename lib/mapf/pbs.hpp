@@ -2,15 +2,16 @@
 // Priority-Based Search (Ma, Harabor, Stuckey, Li, Koenig, AAAI 2019), the paper's path finder
 // (paper §IV-D, DESIGN.md §2 "Path finding"). A depth-first search over partial priority orders:
 // the root plans every robot alone (shortest paths, ties broken by fewest conflicts with the
-// robots planned before); a node's first conflict (earliest time; vertex or swap) between robots a
-// and b gives two children, one adding a > b and one b > a to the priority order. A child replans
-// the newly lower robot and then, in topological order, every robot below it whose path conflicts
-// with a robot of higher priority, each against the paths of all its higher-priority robots (the
-// low-level search, SIPP or space-time A*). A child whose replanning fails is dropped; of the two
-// children the cheaper (sum of costs) is explored first. The search ends at the first
-// conflict-free node, or fails when the tree is exhausted or the budget ends (nodes expanded,
-// wall time). A tree exhausted within the budget is searched again from a root planned in a
-// shuffled order (PbsOptions::restarts), the budget shared.
+// robots planned before); a node's conflict (vertex or swap; the last one found, a conflict of the
+// robot replanned last, as the public PBS does) between robots a and b gives two children, one
+// adding a > b and one b > a to the priority order. A child replans the newly lower robot and then,
+// in topological order, every robot below it whose path conflicts with a robot of higher priority,
+// each against the paths of all its higher-priority robots (the low-level search, SIPP or
+// space-time A*). A child whose replanning fails is dropped; of the two children the cheaper (sum
+// of costs) is explored first. The search ends at the first conflict-free node, or fails when the
+// tree is exhausted or the budget ends (nodes expanded, wall time). A tree exhausted within the
+// budget is searched again from a root planned in a shuffled order (PbsOptions::restarts), the
+// budget shared.
 //
 // Windowed mode (RHCR, Li et al. AAAI 2021): with window w > 0 only conflicts at times <= w are
 // resolved and the low level ignores other robots after w; paths still reach the goals, and the
@@ -26,14 +27,9 @@ namespace m2m {
 // (space_time_astar.hpp). Both return shortest paths under the same constraints.
 enum class PbsLowLevel { kSipp, kAStar };
 
-// Which conflict a node branches on: the earliest in time, or the last one found (a conflict of
-// the robot replanned last, as the public PBS does).
-enum class PbsConflictChoice { kLatest, kEarliest };
-
 struct PbsOptions {
   int window = 0;  // 0: full paths
   PbsLowLevel low_level = PbsLowLevel::kSipp;
-  PbsConflictChoice conflict_choice = PbsConflictChoice::kLatest;
   // Searches again from a root planned in a shuffled order (seeded by `seed`) when the tree is
   // exhausted within the budget, at most this many times.
   int restarts = 0;
