@@ -82,8 +82,8 @@ int cmd_run(const Registries& reg, const std::string& path, RunnerOptions option
     options.shard_k = k;
     options.shard_n = n;
   }
-  std::signal(SIGINT, [](int) { request_stop(); });
-  std::signal(SIGTERM, [](int) { request_stop(); });
+  std::signal(SIGINT, [](int) { on_stop_signal(); });
+  std::signal(SIGTERM, [](int) { on_stop_signal(); });
   const SweepOutcome out = run_sweep(c, options, reg.allocators, reg.planners);
   const std::string written = options.output.empty() ? c.output : options.output;
   std::fprintf(stderr, "%d runs: %d run now, %d already done, %d failed%s%s\n", out.runs_total,

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -29,6 +30,11 @@ namespace m2m {
 namespace {
 
 std::atomic<bool> g_stop{false};
+// A second stop signal: quit now. `g_writing` guards the results file: the handler and the writer
+// each store their flag and then read the other's (sequentially consistent), so either the
+// handler sees a write in progress and leaves the exit to the writer, or the writer sees the quit.
+std::atomic<bool> g_quit{false};
+std::atomic<bool> g_writing{false};
 
 std::string format_seconds(double s) {
   char buf[32];
@@ -98,7 +104,17 @@ void check_record_dir(const std::string& dir) {
                      "': cannot create it or write into it (expected a writable directory)");
 }
 
-void request_stop() { g_stop = true; }
+void on_stop_signal() {
+  if (!g_stop.exchange(true)) {
+    static constexpr char kMsg[] =
+        "\nstopping after the runs in progress (signal again to quit now; finished runs are "
+        "kept)\n";
+    [[maybe_unused]] const auto n = ::write(2, kMsg, sizeof kMsg - 1);
+    return;
+  }
+  g_quit = true;
+  if (!g_writing) std::_Exit(130);
+}
 
 std::vector<RunSpec> shard_runs(const std::vector<RunSpec>& runs, int k, int n) {
   std::vector<RunSpec> out;
@@ -212,7 +228,11 @@ SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& opti
                        return order[run_key(a)] < order[run_key(b)];
                      });
     outcome.document = results_document(config.resolved, sorted);
+    g_writing = true;
+    if (g_quit) std::_Exit(130);
     if (!output.empty()) write_json_atomic(output, outcome.document);
+    g_writing = false;
+    if (g_quit) std::_Exit(130);
   };
   if (todo.empty()) write();
 

@@ -49,8 +49,10 @@ std::string replay_path(const std::string& dir, const RunSpec& spec, const std::
 // Creates `dir` if needed and checks that a file can be written into it; InputError otherwise.
 void check_record_dir(const std::string& dir);
 
-// Requests a clean stop (e.g. from a SIGINT handler): runs in progress finish and are written,
-// no new run starts.
-void request_stop();
+// The SIGINT / SIGTERM handler of `m2m run` (async-signal-safe). The first call requests a clean
+// stop: runs in progress finish and are written, no new run starts. The second quits at once
+// (exit code 130), but never while the results file is being replaced, so the file on disk is
+// always whole and holds every run finished before the second signal.
+void on_stop_signal();
 
 }  // namespace m2m

@@ -168,7 +168,7 @@ namespace {
 // Starts `m2m run` and sends it `signal` once `lines` run summaries have appeared on its stdout
 // (event-driven: no sleeping, no timing). Returns the exit status of the child.
 int run_and_kill(const std::string& config_path, const std::string& out, int lines,
-                 int signal = SIGKILL) {
+                 int signal = SIGKILL, int second_signal = 0) {
   int fds[2];
   REQUIRE(::pipe(fds) == 0);
   const pid_t pid = ::fork();
@@ -187,6 +187,8 @@ int run_and_kill(const std::string& config_path, const std::string& out, int lin
   int seen = 0;
   while (seen < lines && std::fgets(buf, sizeof buf, child_out)) ++seen;
   ::kill(pid, signal);
+  // A different signal, so that the kernel cannot merge it with the first while it is pending.
+  if (second_signal != 0) ::kill(pid, second_signal);
   while (std::fgets(buf, sizeof buf, child_out)) {  // drain until the child exits
   }
   int status = 0;
@@ -242,5 +244,25 @@ TEST_CASE("SIGINT finishes the run in progress, writes it, and exits cleanly", "
   CHECK(resumed.runs_skipped + resumed.runs_done == 4);
   const SweepOutcome full = sweep(c, (d / "full.json").string(), 1);
   CHECK(without_timings(read_results(out)) == without_timings(full.document));
+  fs::remove_all(d);
+}
+
+TEST_CASE("A second stop signal quits at once, leaving a whole results file", "[runner][crash]") {
+  const fs::path d = temp_dir("sigint2");
+  const std::string cfg = (d / "sweep.yaml").string();
+  // Runs far longer than the test may take: only the second signal can end the second one early.
+  std::string longer = kSweep;
+  longer.replace(longer.find("ticks: 150"), 10, "ticks: 900");
+  longer.replace(longer.find("seeds: [1, 2]"), 13, "seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]");
+  std::ofstream(cfg) << longer;
+  const std::string out = (d / "q.json").string();
+  const int status = run_and_kill(cfg, out, 1, SIGINT, SIGTERM);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  const nlohmann::json partial = read_results(out);
+  CHECK(partial["runs"].size() >= 1);
+  CHECK(partial["runs"].size() < 20);
+  for (const auto& e : fs::directory_iterator(d))
+    CHECK(e.path().string().find(".tmp.") == std::string::npos);
   fs::remove_all(d);
 }
