@@ -8,7 +8,8 @@
 # of CPU per run): configs/ablation_lns_long_budgets.yaml runs them, and 1 s of wall time, shorter.
 # Run seed by seed (as configs/ablation_open.yaml):
 #   for s in 1 2 3 4 5; do sed "s/^seeds: 5/seeds: [$s]/" configs/ablation_restricted.yaml > /tmp/r_$s.yaml
-#     build/bin/m2m run /tmp/r_$s.yaml -o results/ablation/restricted.json --resume; done
+#     build/bin/m2m run /tmp/r_$s.yaml -o /tmp/r_s$s.json; done
+#   build/bin/m2m merge /tmp/r_s?.json -o results/ablation/restricted.json
 #   build/bin/m2m compare results/ablation/restricted.json --baseline m2m
 name: ablation-restricted
 output: results/ablation/restricted.json

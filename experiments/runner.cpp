@@ -187,7 +187,7 @@ SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& opti
   std::set<std::string> done_keys;
   if (options.resume && !output.empty() && std::filesystem::exists(output)) {
     const nlohmann::json previous = read_results(output);  // kept alive for the loop
-    // Runs of other settings must not mix in; runs outside this sweep (or shard) are left out.
+    // Runs of other settings must not mix in.
     const std::string differs =
         differing_setting(previous.value("config", nlohmann::json::object()), config.resolved);
     if (!differs.empty())
@@ -196,6 +196,17 @@ SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& opti
                             "' than " + config.file + " sets; write to another output");
     std::set<std::string> wanted;
     for (const RunSpec& r : runs) wanted.insert(r.key());
+    // Runs outside this sweep (or shard) are left out (DEPARTURES.md, `--resume` contract): say
+    // so, since rewriting the file drops them (e.g. resuming a seed-1 file with seeds: [2]).
+    int foreign = 0;
+    std::string example;
+    for (const auto& r : previous["runs"])
+      if (!wanted.count(run_key(r)) && foreign++ == 0) example = run_key(r);
+    if (foreign > 0)
+      std::fprintf(stderr,
+                   "%s: warning: %d run(s) that %s does not list (e.g. %s) are not kept; to keep "
+                   "them, write to another output and combine the files with `m2m merge`\n",
+                   output.c_str(), foreign, config.file.c_str(), example.c_str());
     for (const auto& r : previous["runs"])
       if (r.value("status", "") == "ok" && wanted.count(run_key(r)) &&
           done_keys.insert(run_key(r)).second)
