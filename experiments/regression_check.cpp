@@ -1,8 +1,10 @@
 #include "regression_check.hpp"
 
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <set>
+#include <vector>
 
 #include "results.hpp"
 #include "util/input_error.hpp"
@@ -68,17 +70,29 @@ CheckReport check_against_baseline(const nlohmann::json& results, const nlohmann
 nlohmann::json merge_results(const std::vector<nlohmann::json>& parts,
                              const std::vector<std::string>& names) {
   if (parts.empty()) throw InputError("merge: no input files");
-  const nlohmann::json& config = parts.front()["config"];
+  // Parts of one sweep (shards), or sweeps that differ only in their seeds (a sweep run seed by
+  // seed): the merged config lists the union of the seeds, ascending.
+  const auto without_seeds = [](nlohmann::json c) {
+    c.erase("seeds");
+    return c;
+  };
+  nlohmann::json config = parts.front()["config"];
+  const nlohmann::json common = without_seeds(config);
+  std::set<std::uint64_t> seeds;
   nlohmann::json runs = nlohmann::json::array();
   std::set<std::string> seen;
   for (std::size_t i = 0; i < parts.size(); ++i) {
-    if (parts[i]["config"] != config)
+    if (without_seeds(parts[i]["config"]) != common)
       throw_input_error(names[i], 0,
                         "its config differs from that of " + names.front() +
-                            ": only parts of one sweep can be merged");
+                            " in more than its seeds: only parts of one sweep, or sweeps that "
+                            "differ only in their seeds, can be merged");
+    for (const auto& s : parts[i]["config"].value("seeds", nlohmann::json::array()))
+      seeds.insert(s.get<std::uint64_t>());
     for (const auto& r : parts[i]["runs"])
       if (seen.insert(run_key(r)).second) runs.push_back(r);
   }
+  config["seeds"] = nlohmann::json(std::vector<std::uint64_t>(seeds.begin(), seeds.end()));
   // Sweep order: map, density, agents, method, seed as the config lists them.
   auto index_in = [](const nlohmann::json& list, const nlohmann::json& v) {
     for (std::size_t i = 0; i < list.size(); ++i)

@@ -91,6 +91,34 @@ TEST_CASE("Shards merge to the result of one local sweep", "[runner]") {
   fs::remove_all(d);
 }
 
+TEST_CASE("Sweeps that differ only in their seeds merge to the sweep over all of them",
+          "[runner]") {
+  const fs::path d = temp_dir("seed_merge");
+  const SweepOutcome full = sweep(config(kSweep), (d / "full.json").string(), 1);
+  std::vector<nlohmann::json> parts;
+  std::vector<std::string> names;
+  for (const std::string seed : {"2", "1"}) {
+    std::string one = kSweep;
+    one.replace(one.find("seeds: [1, 2]"), 13, "seeds: [" + seed + "]");
+    const std::string p = (d / ("seed" + seed + ".json")).string();
+    sweep(config(one), p, 1);
+    parts.push_back(read_results(p));
+    names.push_back(p);
+  }
+  CHECK(without_timings(merge_results(parts, names)) == without_timings(full.document));
+  // Any other difference still refuses, naming the file.
+  std::string longer = kSweep;
+  longer.replace(longer.find("ticks: 150"), 10, "ticks: 160");
+  const std::string p = (d / "longer.json").string();
+  sweep(config(longer), p, 1);
+  parts.push_back(read_results(p));
+  names.push_back(p);
+  CHECK_THROWS_WITH(merge_results(parts, names),
+                    Catch::Matchers::Contains("longer.json") &&
+                        Catch::Matchers::Contains("in more than its seeds"));
+  fs::remove_all(d);
+}
+
 TEST_CASE("Resume skips finished runs and repeats none", "[runner]") {
   const fs::path d = temp_dir("resume");
   const ExperimentConfig c = config(kSweep);
