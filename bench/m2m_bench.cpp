@@ -2,11 +2,16 @@
 //  - AInitial/<map>/<M>: A_initial (decomposed greedy, context construction included) with
 //    N = M tasks, instances as the simulation builds them (30% fill, tasks from the stream,
 //    robots on random homes), cycling over 10 instance seeds; counters mean_ms / std_ms are
-//    over the calls (so over instances), as the paper reports them.
+//    over the calls (so over instances), as the paper reports them; min_ms the fastest call.
 //  - AInitialLiteral/<map>/<M>: the literal reference (tests/m2m_reference.hpp), the paper's
 //    scan of every quadruple per commit, at the same sizes (one call per seed, 3 seeds; skipped
 //    where one call would take more than ~30 s, see kLiteralMaxM).
 //  - LNS/restricted-27x50/M40_N120: LNS iterations per second (counter it_per_s).
+//  - AInitial/warehouse-20-40-10-2-1/1000: A_initial at M = 1,000 robots, N = 1,200 tasks on the
+//    MovingAI warehouse (issue 12; the scale sweep's N at 1,000 robots), 3 instance seeds.
+//  - Allocate/<method>/warehouse-20-40-10-2-1/1000: one call of a registered allocator with its
+//    default parameters and a budget of 100 iterations (no time limit), same instances:
+//    Allocate/m2m is A_initial + 100 LNS iterations (the issue's M2mAllocate figure).
 //  - SkuIndex/<mode>/<map>: one pick + one drop + 100 queries, dynamic tree vs static rebuild.
 // The distance table's endpoint rows are built before timing (the simulation shares one table
 // per map between runs). Where M exceeds the map's home cells (27x50 has 93, 61x100 has 186),
@@ -15,11 +20,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
 
 #include "../tests/m2m_reference.hpp"
+#include "alloc/allocator.hpp"
 #include "alloc/m2m_greedy.hpp"
 #include "alloc/m2m_lns.hpp"
 #include "grid/layouts.hpp"
@@ -43,17 +50,20 @@ AllocationInstance& instance(const std::string& spec, int m, int n, std::uint64_
   return in;
 }
 
+// Per-call wall times; min_ms is the least noisy figure on a shared machine.
 struct CallTimes {
-  double sum = 0, sum2 = 0;
+  double sum = 0, sum2 = 0, min = 1e300;
   int n = 0;
   void add(double s) {
     sum += s;
     sum2 += s * s;
+    min = std::min(min, s);
     ++n;
   }
   void report(benchmark::State& state) const {
     const double mean = sum / n;
     state.counters["mean_ms"] = mean * 1e3;
+    state.counters["min_ms"] = min * 1e3;
     state.counters["std_ms"] = std::sqrt(std::max(0.0, sum2 / n - mean * mean)) * 1e3;
   }
 };
@@ -65,14 +75,22 @@ double timed(F&& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Instance seeds a bench cycles over: 10, but 3 at 1,000 robots (each costs seconds to build).
+std::uint64_t instance_seeds(int m) { return m >= 1000 ? 3 : 10; }
+
+// Tasks per robot: N = M as in the paper's Table IV, N = 1.2 M at 1,000 robots (issue 12).
+int tasks_for(int m) { return m >= 1000 ? m * 6 / 5 : m; }
+
 void AInitial(benchmark::State& state, const char* spec) {
   const int m = static_cast<int>(state.range(0));
-  for (std::uint64_t s = 1; s <= 10; ++s) instance(spec, m, m, s);
+  const int n = tasks_for(m);
+  const std::uint64_t seeds = instance_seeds(m);
+  for (std::uint64_t s = 1; s <= seeds; ++s) instance(spec, m, n, s);
   CallTimes times;
   std::uint64_t seed = 0;
   std::size_t tasks = 0, allocated = 0;
   for (auto _ : state) {
-    const AllocationInstance& in = instance(spec, m, m, seed % 10 + 1);
+    const AllocationInstance& in = instance(spec, m, n, seed % seeds + 1);
     ++seed;
     Plan plan;
     times.add(timed([&] {
@@ -86,6 +104,30 @@ void AInitial(benchmark::State& state, const char* spec) {
   }
   times.report(state);
   state.counters["tasks"] = static_cast<double>(tasks) / times.n;
+  state.counters["allocated"] = static_cast<double>(allocated) / times.n;
+}
+
+void Allocate(benchmark::State& state, const char* method, const char* spec) {
+  const int m = static_cast<int>(state.range(0));
+  const int n = tasks_for(m);
+  const std::uint64_t seeds = instance_seeds(m);
+  for (std::uint64_t s = 1; s <= seeds; ++s) instance(spec, m, n, s);
+  AllocatorRegistry registry("method");
+  register_builtin_allocators(registry);
+  const auto allocator = registry.make(method, YAML::Node(), "bench", "methods");
+  CallTimes times;
+  std::uint64_t seed = 0;
+  std::size_t allocated = 0;
+  for (auto _ : state) {
+    const AllocationInstance& in = instance(spec, m, n, seed % seeds + 1);
+    Rng rng(seed);
+    ++seed;
+    Allocation a;
+    times.add(timed([&] { a = allocator->allocate(in.problem, Budget{100}, rng); }));
+    benchmark::DoNotOptimize(a);
+    for (const auto& st : a.sequences) allocated += st.size();
+  }
+  times.report(state);
   state.counters["allocated"] = static_cast<double>(allocated) / times.n;
 }
 
@@ -183,6 +225,19 @@ void register_all() {
         ->Arg(m)
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond);
+  }
+  static const std::string warehouse =
+      std::string(M2M_MAPS_DIR) + "/movingai/warehouse-20-40-10-2-1.map";
+  if (std::filesystem::exists(warehouse)) {
+    benchmark::RegisterBenchmark("AInitial/warehouse-20-40-10-2-1", AInitial, warehouse.c_str())
+        ->Arg(1000)
+        ->Unit(benchmark::kMillisecond);
+    for (const char* method : {"m2m", "m2m-wsku", "lns-pbs", "central", "nearest"})
+      benchmark::RegisterBenchmark(
+          (std::string("Allocate/") + method + "/warehouse-20-40-10-2-1").c_str(), Allocate, method,
+          warehouse.c_str())
+          ->Arg(1000)
+          ->Unit(benchmark::kMillisecond);
   }
   benchmark::RegisterBenchmark("LNS/restricted-27x50/M40_N120", Lns)->Unit(benchmark::kMillisecond);
   for (const char* spec : {"restricted", "restricted-61x100", "restricted-125x150"}) {

@@ -69,6 +69,11 @@ struct GreedyContext::Impl {
   std::vector<int> allocatable;               // tasks with both sets non-empty
   // Lazily filled caches: a context serves one allocation call on one thread.
   mutable std::vector<SlotOrder> orders;  // per slot
+  // C_AS from every robot's sequence_end (robots x starts), built on first use: a robot whose
+  // plan is empty approaches from there in A_initial and in every repair of the LNS.
+  const Eigen::ArrayXXd& approach_from_sequence_end(const CostModel& model) const;
+  mutable Eigen::ArrayXXd approach0;
+  mutable bool approach0_built = false;
 
   ~Impl() {
     auto& buffers = order_buffers();
@@ -109,6 +114,31 @@ const Candidate* GreedyContext::Impl::destination(int slot, std::size_t k,
     o.sorted = upto;
   }
   return &o.order[k];
+}
+
+const Eigen::ArrayXXd& GreedyContext::Impl::approach_from_sequence_end(
+    const CostModel& model) const {
+  if (approach0_built) return approach0;
+  const auto& robots = model.problem().robots;
+  approach0.resize(static_cast<Eigen::Index>(robots.size()),
+                   static_cast<Eigen::Index>(starts.size()));
+  // One distance row per start cell, read at the robots' cells in increasing order: d(end, p) is
+  // row p at end (= d(p, end), the grid is undirected), so the reads of a row walk forward
+  // through it instead of missing the cache once per (robot, start) as robot-major reads do.
+  std::vector<int> by_cell(robots.size());
+  for (std::size_t m = 0; m < robots.size(); ++m) by_cell[m] = static_cast<int>(m);
+  std::sort(by_cell.begin(), by_cell.end(), [&](int a, int b) {
+    return robots[static_cast<std::size_t>(a)].sequence_end <
+           robots[static_cast<std::size_t>(b)].sequence_end;
+  });
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    auto col = approach0.col(static_cast<Eigen::Index>(i));
+    for (const int m : by_cell)
+      col[m] =
+          model.approach_from(model.d(robots[static_cast<std::size_t>(m)].sequence_end, starts[i]));
+  }
+  approach0_built = true;
+  return approach0;
 }
 
 GreedyContext::GreedyContext(const CostModel& model)
@@ -234,9 +264,18 @@ class GreedyRun {
     best_slot_.resize(n_starts);
     for (std::size_t i = 0; i < n_starts; ++i) refresh_start(static_cast<int>(i));
     c_as_.resize(static_cast<Eigen::Index>(n_starts), static_cast<Eigen::Index>(robots_.size()));
+    // Robots still at their sequence end copy C_AS from the context, one start at a time (a
+    // contiguous column there); the others read the distance table.
+    const Eigen::ArrayXXd& from_sequence_end = c_.approach_from_sequence_end(model_);
+    for (std::size_t i = 0; i < n_starts; ++i) {
+      const auto src = from_sequence_end.col(active_[i]);
+      for (std::size_t m = 0; m < robots_.size(); ++m)
+        c_as_(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(m)) =
+            src[static_cast<Eigen::Index>(m)];
+    }
     for (std::size_t m = 0; m < robots_.size(); ++m) {
       if (robots_[m].count >= problem_.beta) continue;
-      fill_column(static_cast<int>(m));
+      if (robots_[m].end != problem_.robots[m].sequence_end) fill_column(static_cast<int>(m));
       queue(static_cast<int>(m));
     }
     std::make_heap(global_.begin(), global_.end(), after);
