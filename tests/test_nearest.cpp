@@ -66,3 +66,25 @@ TEST_CASE("nearest equals its literal rule on random instances", "[nearest]") {
     REQUIRE(fast.sequences == literal.sequences);
   }
 }
+
+TEST_CASE("nearest equals its literal rule when destinations run past a start's head",
+          "[nearest]") {
+  // Large shared destination sets and many robots: commits take more than a head's 32 nearest
+  // destinations of a start, so heads are rebuilt (doubled) from the unused cells, and a few
+  // small sets run out of destinations altogether.
+  Rng rng(77);
+  test::RandomInstanceShape shape;
+  shape.max_height = 24;
+  shape.max_width = 24;
+  shape.max_robots = 120;
+  shape.max_tasks = 120;
+  shape.max_sets = 3;
+  shape.max_set_size = 200;
+  for (int k = 0; k < 30; ++k) {
+    const test::RandomInstance in = test::random_instance(rng, shape);
+    const Allocation fast = allocate_nearest(in.problem);
+    const Allocation literal = literal_nearest(in.problem);
+    INFO("instance " << k);
+    REQUIRE(fast.sequences == literal.sequences);
+  }
+}

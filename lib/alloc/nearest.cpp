@@ -15,17 +15,27 @@ namespace {
 // first untaken one (in task order) can be its choice, and each start's cheapest destination is
 // shared by all of them.
 constexpr int kNone = -1;
+// A start keeps at least this many of its nearest destinations (see DestinationHead).
+constexpr std::size_t kHeadSize = 32;
+
+// One start's nearest unused destinations by (distance, cell) = (distance, set order), sorted:
+// a head of the full order, rebuilt from the unused cells with twice the size once read past.
+// Cells are only ever taken, so the first unused entry of the head is the start's cheapest
+// destination, exactly; a taken destination costs a step along the head instead of a rescan of
+// the set (7,079 empty storage cells per station on warehouse-20-40-10-2-1, where neighbouring
+// stations share their nearest cells and one commit used to send dozens of starts rescanning).
+struct DestinationHead {
+  std::vector<std::pair<int, Cell>> order;
+  std::size_t pos = 0;
+  bool complete = false;  // `order` held every unused destination when built
+};
 
 struct TaskGroup {
   const std::vector<Cell>* starts = nullptr;
   const std::vector<Cell>* destinations = nullptr;
-  std::vector<std::size_t> tasks;  // task indices, increasing
-  std::size_t next = 0;            // first possibly untaken entry of `tasks`
-  // Per start: the first destination (in set order) nearest to it among the unused cells, and
-  // its distance; kNoCell until computed. Valid while that destination is unused: removing other
-  // cells can neither lower the minimum nor put an equal one before it. {kNoCell, kNone}: no
-  // destination is left for that start.
-  std::vector<std::pair<Cell, int>> cheapest;
+  std::vector<std::size_t> tasks;      // task indices, increasing
+  std::size_t next = 0;                // first possibly untaken entry of `tasks`
+  std::vector<DestinationHead> heads;  // per start; built on first use
 };
 
 }  // namespace
@@ -47,33 +57,49 @@ Allocation allocate_nearest(const AllocationProblem& problem) {
   std::map<std::pair<int, int>, std::size_t> group_of;
   for (std::size_t n = 0; n < problem.tasks.size(); ++n) {
     const FreeTaskView& task = problem.tasks[n];
+    // A task without a start or a destination cell can never be chosen: leave its group out, so
+    // that no robot pays for its starts (every outbound task while all stations are taken: 958
+    // of the 1,200 tasks, 3,277 of the 3,519 start cells on warehouse-20-40-10-2-1).
+    if (problem.cell_sets[static_cast<std::size_t>(task.start_set)].empty() ||
+        problem.cell_sets[static_cast<std::size_t>(task.destination_set)].empty())
+      continue;
     const auto [it, fresh] =
         group_of.try_emplace({task.start_set, task.destination_set}, groups.size());
     if (fresh) {
       TaskGroup g;
       g.starts = &problem.cell_sets[static_cast<std::size_t>(task.start_set)];
       g.destinations = &problem.cell_sets[static_cast<std::size_t>(task.destination_set)];
-      g.cheapest.assign(g.starts->size(), {kNoCell, 0});
+      g.heads.resize(g.starts->size());
       groups.push_back(std::move(g));
     }
     groups[it->second].tasks.push_back(n);
   }
+  // The first destination (in set order) nearest to start si among the unused cells, and its
+  // distance; {kNoCell, kNone} when none is left.
+  std::vector<std::pair<int, Cell>> scratch;
   auto cheapest = [&](TaskGroup& g, std::size_t si) -> std::pair<Cell, int> {
-    auto& c = g.cheapest[si];
-    if (c.first != kNoCell && !used[static_cast<std::size_t>(c.first)]) return c;
-    // No destination left stays so: cells are only ever taken (e.g. every station in use).
-    if (c.first == kNoCell && c.second == kNone) return c;
-    const Cell s = (*g.starts)[si];
-    c = {kNoCell, std::numeric_limits<int>::max()};
-    for (const Cell d : *g.destinations) {
-      if (d == s || used[static_cast<std::size_t>(d)]) continue;
-      // d(d, s) = d(s, d) on the undirected grid, and reading the row of s needs one row per
-      // start rather than one per destination (every empty storage cell for inbound tasks).
-      const int cost = dist(d, s);
-      if (cost < c.second) c = {d, cost};
+    DestinationHead& h = g.heads[si];
+    for (;;) {
+      while (h.pos < h.order.size() && used[static_cast<std::size_t>(h.order[h.pos].second)])
+        ++h.pos;
+      if (h.pos < h.order.size()) return {h.order[h.pos].second, h.order[h.pos].first};
+      if (h.complete) return {kNoCell, kNone};
+      const Cell s = (*g.starts)[si];
+      scratch.clear();
+      for (const Cell d : *g.destinations) {
+        if (d == s || used[static_cast<std::size_t>(d)]) continue;
+        // d(d, s) = d(s, d) on the undirected grid, and reading the row of s needs one row per
+        // start rather than one per destination (every empty storage cell for inbound tasks).
+        scratch.emplace_back(dist(d, s), d);
+      }
+      const std::size_t want = std::max(kHeadSize, 2 * h.order.size());
+      h.complete = scratch.size() <= want;
+      const auto mid =
+          scratch.begin() + static_cast<std::ptrdiff_t>(std::min(want, scratch.size()));
+      std::partial_sort(scratch.begin(), mid, scratch.end());
+      h.order.assign(scratch.begin(), mid);
+      h.pos = 0;
     }
-    if (c.first == kNoCell) c.second = kNone;
-    return c;
   };
 
   // d(robot, s) for every idle robot and every group's start, filled one start (one distance
@@ -89,6 +115,7 @@ Allocation allocate_nearest(const AllocationProblem& problem) {
   }
   const std::size_t block = std::max<std::size_t>(1, (std::size_t{1} << 22) / (starts_total + 1));
   std::vector<std::uint16_t> to_start_of;  // [start j][robot k of the block]
+  std::vector<std::size_t> by_cell;
   std::size_t block_begin = 0;
 
   for (std::size_t k = 0; k < idle.size(); ++k) {
@@ -97,12 +124,18 @@ Allocation allocate_nearest(const AllocationProblem& problem) {
       block_begin = k;
       const std::size_t end = std::min(idle.size(), k + block), width = end - k;
       to_start_of.assign(starts_total * width, 0);
+      // The block's robots in cell order, so each row is read forward.
+      by_cell.resize(width);
+      for (std::size_t q = 0; q < width; ++q) by_cell[q] = q;
+      std::sort(by_cell.begin(), by_cell.end(), [&](std::size_t a, std::size_t b) {
+        return problem.robots[idle[k + a]].cell < problem.robots[idle[k + b]].cell;
+      });
       for (std::size_t gi = 0; gi < groups.size(); ++gi)
         for (std::size_t si = 0; si < groups[gi].starts->size(); ++si) {
           const Cell s = (*groups[gi].starts)[si];
           std::uint16_t* row = &to_start_of[(offset[gi] + si) * width];
-          for (std::size_t q = k; q < end; ++q)
-            row[q - k] = static_cast<std::uint16_t>(dist(problem.robots[idle[q]].cell, s));
+          for (const std::size_t q : by_cell)
+            row[q] = static_cast<std::uint16_t>(dist(problem.robots[idle[k + q]].cell, s));
         }
     }
     const std::size_t width = std::min(idle.size(), block_begin + block) - block_begin;
