@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <tuple>
@@ -28,6 +29,7 @@ struct DestinationHead {
   std::vector<std::pair<int, Cell>> order;
   std::size_t pos = 0;
   bool complete = false;  // `order` held every unused destination when built
+  bool dead = false;      // no destination is left
 };
 
 struct TaskGroup {
@@ -36,6 +38,7 @@ struct TaskGroup {
   std::vector<std::size_t> tasks;      // task indices, increasing
   std::size_t next = 0;                // first possibly untaken entry of `tasks`
   std::vector<DestinationHead> heads;  // per start; built on first use
+  std::size_t live = 0;  // starts with a destination left (a start without one stays so)
 };
 
 }  // namespace
@@ -70,6 +73,7 @@ Allocation allocate_nearest(const AllocationProblem& problem) {
       g.starts = &problem.cell_sets[static_cast<std::size_t>(task.start_set)];
       g.destinations = &problem.cell_sets[static_cast<std::size_t>(task.destination_set)];
       g.heads.resize(g.starts->size());
+      g.live = g.starts->size();
       groups.push_back(std::move(g));
     }
     groups[it->second].tasks.push_back(n);
@@ -83,7 +87,11 @@ Allocation allocate_nearest(const AllocationProblem& problem) {
       while (h.pos < h.order.size() && used[static_cast<std::size_t>(h.order[h.pos].second)])
         ++h.pos;
       if (h.pos < h.order.size()) return {h.order[h.pos].second, h.order[h.pos].first};
-      if (h.complete) return {kNoCell, kNone};
+      if (h.complete) {
+        if (!h.dead) --g.live;
+        h.dead = true;
+        return {kNoCell, kNone};
+      }
       const Cell s = (*g.starts)[si];
       scratch.clear();
       for (const Cell d : *g.destinations) {
@@ -102,69 +110,76 @@ Allocation allocate_nearest(const AllocationProblem& problem) {
     }
   };
 
-  // d(robot, s) for every idle robot and every group's start, filled one start (one distance
-  // row) at a time for a block of robots: reading a row for many robots in a row stays in cache,
-  // where robot after robot over thousands of rows would miss on nearly every lookup.
-  std::vector<std::size_t> idle, offset;
-  for (std::size_t r = 0; r < problem.robots.size(); ++r)
-    if (problem.robots[r].committed_task == kNoTask && problem.beta >= 1) idle.push_back(r);
+  // Each robot's choice is found in two passes over the starts (flattened over the groups):
+  // first a lower bound per start, the Manhattan distance to it (never more than the grid
+  // distance) + its cheapest destination; then the exact d(robot, s) only for starts whose bound
+  // can still beat the best key so far, beginning with the start of least bound. Random reads of
+  // the distance rows (one cache miss each) were the cost: filling d(robot, s) for every robot
+  // and start read 3,519 rows per call on warehouse-20-40-10-2-1 at 1,000 robots.
+  const Grid& grid = *problem.grid;
+  std::vector<std::size_t> offset;
   std::size_t starts_total = 0;
   for (const TaskGroup& g : groups) {
     offset.push_back(starts_total);
     starts_total += g.starts->size();
   }
-  const std::size_t block = std::max<std::size_t>(1, (std::size_t{1} << 22) / (starts_total + 1));
-  std::vector<std::uint16_t> to_start_of;  // [start j][robot k of the block]
-  std::vector<std::size_t> by_cell;
-  std::size_t block_begin = 0;
-
-  for (std::size_t k = 0; k < idle.size(); ++k) {
-    const std::size_t r = idle[k];
-    if (k % block == 0) {
-      block_begin = k;
-      const std::size_t end = std::min(idle.size(), k + block), width = end - k;
-      to_start_of.assign(starts_total * width, 0);
-      // The block's robots in cell order, so each row is read forward.
-      by_cell.resize(width);
-      for (std::size_t q = 0; q < width; ++q) by_cell[q] = q;
-      std::sort(by_cell.begin(), by_cell.end(), [&](std::size_t a, std::size_t b) {
-        return problem.robots[idle[k + a]].cell < problem.robots[idle[k + b]].cell;
-      });
-      for (std::size_t gi = 0; gi < groups.size(); ++gi)
-        for (std::size_t si = 0; si < groups[gi].starts->size(); ++si) {
-          const Cell s = (*groups[gi].starts)[si];
-          std::uint16_t* row = &to_start_of[(offset[gi] + si) * width];
-          for (const std::size_t q : by_cell)
-            row[q] = static_cast<std::uint16_t>(dist(problem.robots[idle[k + q]].cell, s));
-        }
+  std::vector<int> start_row(starts_total), start_col(starts_total), bound(starts_total);
+  for (std::size_t gi = 0; gi < groups.size(); ++gi)
+    for (std::size_t si = 0; si < groups[gi].starts->size(); ++si) {
+      start_row[offset[gi] + si] = grid.row((*groups[gi].starts)[si]);
+      start_col[offset[gi] + si] = grid.col((*groups[gi].starts)[si]);
     }
-    const std::size_t width = std::min(idle.size(), block_begin + block) - block_begin;
-    // Best (cost, task index, start index) so far, and its assignment.
-    std::tuple<int, std::size_t, std::size_t> best{std::numeric_limits<int>::max(), 0, 0};
-    Assignment choice;
-    TaskGroup* chosen_group = nullptr;
+  constexpr int kSkip = std::numeric_limits<int>::max();
+  std::vector<char> group_open(groups.size(), 0);
+
+  for (std::size_t r = 0; r < problem.robots.size(); ++r) {
+    const RobotView& robot = problem.robots[r];
+    if (robot.committed_task != kNoTask || problem.beta < 1) continue;
+    const int rrow = grid.row(robot.cell), rcol = grid.col(robot.cell);
+    std::size_t seed_group = 0, seed_start = 0;
+    int seed_bound = kSkip;
     for (std::size_t gi = 0; gi < groups.size(); ++gi) {
       TaskGroup& g = groups[gi];
       while (g.next < g.tasks.size() && task_taken[g.tasks[g.next]]) ++g.next;
-      if (g.next == g.tasks.size()) continue;
-      const std::size_t n = g.tasks[g.next];
+      group_open[gi] = g.next < g.tasks.size() && g.live > 0;
+      if (!group_open[gi]) continue;
       for (std::size_t si = 0; si < g.starts->size(); ++si) {
-        const Cell s = (*g.starts)[si];
-        if (used[static_cast<std::size_t>(s)]) continue;
-        const int to_start = to_start_of[(offset[gi] + si) * width + (k - block_begin)];
-        // Every destination is another cell, so the cost exceeds to_start.
-        if (to_start >= std::get<0>(best)) continue;
+        const std::size_t j = offset[gi] + si;
+        bound[j] = kSkip;
+        if (used[static_cast<std::size_t>((*g.starts)[si])]) continue;
         const auto [d, to_destination] = cheapest(g, si);
         if (d == kNoCell) continue;
-        const std::tuple<int, std::size_t, std::size_t> key{to_start + to_destination, n, si};
-        if (key < best) {
-          best = key;
-          choice = {problem.tasks[n].id, s, d};
-          chosen_group = &g;
+        bound[j] = std::abs(rrow - start_row[j]) + std::abs(rcol - start_col[j]) + to_destination;
+        if (bound[j] < seed_bound) {
+          seed_bound = bound[j];
+          seed_group = gi;
+          seed_start = si;
         }
       }
     }
-    if (!chosen_group) continue;
+    if (seed_bound == kSkip) continue;
+    // Best (cost, task index, start index) so far, and its assignment. Keys are distinct, so the
+    // least one does not depend on the order the starts are tried in.
+    std::tuple<int, std::size_t, std::size_t> best{kSkip, 0, 0};
+    Assignment choice;
+    auto consider = [&](std::size_t gi, std::size_t si) {
+      TaskGroup& g = groups[gi];
+      const std::size_t n = g.tasks[g.next];
+      const int lower = bound[offset[gi] + si];
+      if (lower == kSkip || std::make_tuple(lower, n, si) >= best) return;
+      const Cell s = (*g.starts)[si];
+      const auto [d, to_destination] = cheapest(g, si);
+      const std::tuple<int, std::size_t, std::size_t> key{dist(robot.cell, s) + to_destination, n,
+                                                          si};
+      if (key < best) {
+        best = key;
+        choice = {problem.tasks[n].id, s, d};
+      }
+    };
+    consider(seed_group, seed_start);
+    for (std::size_t gi = 0; gi < groups.size(); ++gi)
+      if (group_open[gi])
+        for (std::size_t si = 0; si < groups[gi].starts->size(); ++si) consider(gi, si);
     task_taken[std::get<1>(best)] = 1;
     used[static_cast<std::size_t>(choice.start)] = 1;
     used[static_cast<std::size_t>(choice.destination)] = 1;
