@@ -258,11 +258,12 @@ class GreedyRun {
     }
     slots_.resize(c_.slots.size());
     for (const int k : active_slots_) refresh_slot(k);
+    best_cost_.resize(static_cast<Eigen::Index>(active_.size()));
+    best_task_.resize(active_.size());
+    best_slot_.resize(active_.size());
+    for (std::size_t i = 0; i < active_.size(); ++i) refresh_start(static_cast<int>(i));
+    compact_starts();
     const std::size_t n_starts = active_.size();
-    best_cost_.resize(static_cast<Eigen::Index>(n_starts));
-    best_task_.resize(n_starts);
-    best_slot_.resize(n_starts);
-    for (std::size_t i = 0; i < n_starts; ++i) refresh_start(static_cast<int>(i));
     c_as_.resize(static_cast<Eigen::Index>(n_starts), static_cast<Eigen::Index>(robots_.size()));
     // Robots still at their sequence end copy C_AS from the context, one start at a time (a
     // contiguous column there); the others read the distance table.
@@ -322,6 +323,36 @@ class GreedyRun {
   }
 
   bool used(Cell c) const { return used_[static_cast<std::size_t>(c)]; }
+
+  // Drops the start cells without any (task, destination) left, and slots that cannot give
+  // one: cells are only ever masked during a run, so they never get one back, and every robot's
+  // scan skips them. (A repair keeps every unallocated task open; on warehouse-20-40-10-2-1
+  // most are outbound tasks without a free station, thousands of start cells.) Order is kept,
+  // so local indices still follow increasing cells.
+  void compact_starts() {
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < active_.size(); ++i) {
+      const auto pidx = static_cast<std::size_t>(active_[i]);
+      if (best_cost_[static_cast<Eigen::Index>(i)] == kInf) {
+        local_[pidx] = -1;
+        continue;
+      }
+      active_[kept] = active_[i];
+      best_cost_[static_cast<Eigen::Index>(kept)] = best_cost_[static_cast<Eigen::Index>(i)];
+      best_task_[kept] = best_task_[i];
+      best_slot_[kept] = best_slot_[i];
+      local_[pidx] = static_cast<int>(kept);
+      ++kept;
+    }
+    active_.resize(kept);
+    best_cost_.conservativeResize(static_cast<Eigen::Index>(kept));
+    best_task_.resize(kept);
+    best_slot_.resize(kept);
+    std::erase_if(active_slots_, [&](int slot) {
+      return !slots_[static_cast<std::size_t>(slot)].valid ||
+             local_[static_cast<std::size_t>(c_.slots[static_cast<std::size_t>(slot)].pidx)] < 0;
+    });
+  }
 
   // Moves a slot's head to its cheapest unused destination by (service cost, q).
   void refresh_slot(int slot) {
@@ -418,7 +449,8 @@ class GreedyRun {
       const int i = local_[static_cast<std::size_t>(q_at - c_.starts.begin())];
       if (i >= 0) dirty_.push_back(i);
     }
-    for (const int i : dirty_) refresh_start(i);
+    for (const int i : dirty_)
+      if (i >= 0) refresh_start(i);
 
     Robot& r = robots_[static_cast<std::size_t>(k.m)];
     r.end = k.q;
