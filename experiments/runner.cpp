@@ -20,6 +20,7 @@
 #include "grid/layouts.hpp"
 #include "replay/run_recorder.hpp"
 #include "results.hpp"
+#include "sim/service_rate_bound.hpp"
 #include "sim/simulation.hpp"
 #include "util/budget.hpp"
 #include "util/input_error.hpp"
@@ -107,6 +108,40 @@ std::vector<RunSpec> shard_runs(const std::vector<RunSpec>& runs, int k, int n) 
   return out;
 }
 
+namespace {
+
+// A run's task release per tick: tasks.release_per_tick, or scaled to its fleet.
+int run_release_per_tick(const RunSpec& spec, const ExperimentConfig& config) {
+  if (config.release_per_100_robots > 0)
+    return std::max(1, spec.agents * config.release_per_100_robots / 100);
+  return config.tasks.release_per_tick;
+}
+
+// Warns (stderr, once per map and fleet size) about runs that release tasks faster than their
+// fleet could serve them even without congestion (sim/service_rate_bound.hpp).
+void warn_unservable_release(const std::vector<RunSpec>& runs, const ExperimentConfig& config,
+                             const std::map<std::string, std::unique_ptr<Warehouse>>& warehouses) {
+  std::set<std::pair<std::string, int>> warned;
+  for (const RunSpec& r : runs) {
+    const int release = run_release_per_tick(r, config);
+    const ServiceRateBound b = service_rate_bound(warehouses.at(r.map)->grid, r.agents,
+                                                  config.pick_ticks, config.place_ticks);
+    if (b.shortest_trip == 0 || release <= b.tasks_per_tick ||
+        !warned.insert({r.map, r.agents}).second)
+      continue;
+    std::fprintf(stderr,
+                 "warning: %s, %d robots: %d tasks released per tick can never be served: even "
+                 "without congestion at most %.2f tasks per tick complete (min(%d robots, %zu "
+                 "stations) tasks in progress, each at least %d moves from station to storage "
+                 "+ %d pick + %d place ticks); open tasks will pile up to max_active\n",
+                 r.map.c_str(), r.agents, release, b.tasks_per_tick, r.agents,
+                 warehouses.at(r.map)->grid.stations.size(), b.shortest_trip, config.pick_ticks,
+                 config.place_ticks);
+  }
+}
+
+}  // namespace
+
 nlohmann::json run_one(const RunSpec& spec, const ExperimentConfig& config,
                        const Warehouse& warehouse, const AllocatorRegistry& allocators,
                        const PlannerRegistry& planners) {
@@ -115,8 +150,7 @@ nlohmann::json run_one(const RunSpec& spec, const ExperimentConfig& config,
   params.agents = spec.agents;
   params.density = spec.density;
   params.tasks = config.tasks;
-  if (config.release_per_100_robots > 0)
-    params.tasks.release_per_tick = std::max(1, spec.agents * config.release_per_100_robots / 100);
+  params.tasks.release_per_tick = run_release_per_tick(spec, config);
   if (config.max_active_per_100_robots > 0)
     params.tasks.max_active = std::max(1, spec.agents * config.max_active_per_100_robots / 100);
   params.pick_ticks = config.pick_ticks;
@@ -199,6 +233,8 @@ SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& opti
       warehouses.emplace(r.map, std::make_unique<Warehouse>(
                                     load_map_spec(r.map).grid,
                                     static_cast<std::size_t>(config.distance_cache_mb) << 20));
+
+  warn_unservable_release(todo, config, warehouses);
 
   std::mutex mutex;
   nlohmann::json finished = done;

@@ -237,3 +237,28 @@ TEST_CASE("m2m compare: bad input exits with code 2 naming what is missing", "[c
   fs::remove(file);
   fs::remove(v2);
 }
+
+TEST_CASE("A release rate the fleet can never serve warns on stderr, naming the bound",
+          "[cli][release_bound]") {
+  // restricted 27x50: the shortest station-storage trip is 7 moves, so 3 robots complete at most
+  // 3 / 7 = 0.43 tasks per tick (sim/service_rate_bound.hpp); 500 a tick can never be served.
+  const fs::path flood = write_temp(
+      "flood.yaml",
+      "ticks: 2\nsweep: {method: [nearest], agents: [3]}\ntasks: {release_per_tick: 500}\n");
+  const fs::path out = fs::temp_directory_path() / ("m2m_cli_flood_" + std::to_string(::getpid()));
+  const Outcome o = run_cli("run '" + flood.string() + "' --quiet -o '" + out.string() + "'");
+  CHECK(o.code == 0);
+  CHECK_THAT(o.err, Contains("warning: restricted, 3 robots: 500 tasks released per tick can "
+                             "never be served") &&
+                        Contains("at most 0.43 tasks per tick") && Contains("7 moves"));
+  // 40 robots at the paper's 4 a tick: 40 / 7 = 5.7 >= 4, no warning.
+  const fs::path paper = write_temp(
+      "paper.yaml",
+      "ticks: 2\nsweep: {method: [nearest], agents: [40]}\ntasks: {release_per_tick: 4}\n");
+  const Outcome quiet = run_cli("run '" + paper.string() + "' --quiet -o '" + out.string() + "'");
+  CHECK(quiet.code == 0);
+  CHECK_THAT(quiet.err, !Contains("warning"));
+  fs::remove(flood);
+  fs::remove(paper);
+  fs::remove(out);
+}
