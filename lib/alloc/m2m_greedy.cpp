@@ -69,11 +69,14 @@ struct GreedyContext::Impl {
   std::vector<int> allocatable;               // tasks with both sets non-empty
   // Lazily filled caches: a context serves one allocation call on one thread.
   mutable std::vector<SlotOrder> orders;  // per slot
-  // C_AS from every robot's sequence_end (robots x starts), built on first use: a robot whose
-  // plan is empty approaches from there in A_initial and in every repair of the LNS.
-  const Eigen::ArrayXXd& approach_from_sequence_end(const CostModel& model) const;
-  mutable Eigen::ArrayXXd approach0;
-  mutable bool approach0_built = false;
+  // d(sequence_end of robot m, start pidx) at [m * starts.size() + pidx], built on first use: a
+  // robot whose plan is empty approaches from there in A_initial and in every repair of the LNS.
+  // 16-bit distances, not costs: a repair scans them for every robot, and at 1,000 robots and
+  // 3,300 start cells doubles were 26 MB read per repair (memory-bound); the cost is formed from
+  // the distance by the same expression as everywhere else.
+  const std::uint16_t* distances_from_sequence_end(const CostModel& model) const;
+  mutable std::vector<std::uint16_t> dist0;
+  mutable bool dist0_built = false;
 
   ~Impl() {
     auto& buffers = order_buffers();
@@ -116,12 +119,12 @@ const Candidate* GreedyContext::Impl::destination(int slot, std::size_t k,
   return &o.order[k];
 }
 
-const Eigen::ArrayXXd& GreedyContext::Impl::approach_from_sequence_end(
+const std::uint16_t* GreedyContext::Impl::distances_from_sequence_end(
     const CostModel& model) const {
-  if (approach0_built) return approach0;
+  if (dist0_built) return dist0.data();
   const auto& robots = model.problem().robots;
-  approach0.resize(static_cast<Eigen::Index>(robots.size()),
-                   static_cast<Eigen::Index>(starts.size()));
+  const std::size_t n_starts = starts.size();
+  dist0.resize(robots.size() * n_starts);
   // One distance row per start cell, read at the robots' cells in increasing order: d(end, p) is
   // row p at end (= d(p, end), the grid is undirected), so the reads of a row walk forward
   // through it instead of missing the cache once per (robot, start) as robot-major reads do.
@@ -131,14 +134,12 @@ const Eigen::ArrayXXd& GreedyContext::Impl::approach_from_sequence_end(
     return robots[static_cast<std::size_t>(a)].sequence_end <
            robots[static_cast<std::size_t>(b)].sequence_end;
   });
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    auto col = approach0.col(static_cast<Eigen::Index>(i));
+  for (std::size_t i = 0; i < n_starts; ++i)
     for (const int m : by_cell)
-      col[m] =
-          model.approach_from(model.d(robots[static_cast<std::size_t>(m)].sequence_end, starts[i]));
-  }
-  approach0_built = true;
-  return approach0;
+      dist0[static_cast<std::size_t>(m) * n_starts + i] = static_cast<std::uint16_t>(
+          model.d(robots[static_cast<std::size_t>(m)].sequence_end, starts[i]));
+  dist0_built = true;
+  return dist0.data();
 }
 
 GreedyContext::GreedyContext(const CostModel& model)
@@ -263,17 +264,11 @@ class GreedyRun {
     best_slot_.resize(active_.size());
     for (std::size_t i = 0; i < active_.size(); ++i) refresh_start(static_cast<int>(i));
     compact_starts();
-    const std::size_t n_starts = active_.size();
-    c_as_.resize(static_cast<Eigen::Index>(n_starts), static_cast<Eigen::Index>(robots_.size()));
-    // Robots still at their sequence end copy C_AS from the context, one start at a time (a
-    // contiguous column there); the others read the distance table.
-    const Eigen::ArrayXXd& from_sequence_end = c_.approach_from_sequence_end(model_);
-    for (std::size_t i = 0; i < n_starts; ++i) {
-      const auto src = from_sequence_end.col(active_[i]);
-      for (std::size_t m = 0; m < robots_.size(); ++m)
-        c_as_(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(m)) =
-            src[static_cast<Eigen::Index>(m)];
-    }
+    // Robots still at their sequence end read d from the context; the others get a C_AS
+    // column of their own, filled from the distance table.
+    dist0_ = c_.distances_from_sequence_end(model_);
+    column_of_.assign(robots_.size(), -1);
+    columns_used_ = 0;
     for (std::size_t m = 0; m < robots_.size(); ++m) {
       if (robots_[m].count >= problem_.beta) continue;
       if (robots_[m].end != problem_.robots[m].sequence_end) fill_column(static_cast<int>(m));
@@ -390,35 +385,51 @@ class GreedyRun {
     }
   }
 
-  // C_AS[:, m] from robot m's sequence end.
+  // C_AS[:, m] from robot m's sequence end (which is not its RobotView::sequence_end).
   void fill_column(int m) {
     const Cell end = robots_[static_cast<std::size_t>(m)].end;
-    auto col = c_as_.col(m);
+    int& k = column_of_[static_cast<std::size_t>(m)];
+    if (k < 0) {
+      k = columns_used_++;
+      if (columns_.size() < static_cast<std::size_t>(columns_used_)) columns_.emplace_back();
+    }
+    std::vector<double>& col = columns_[static_cast<std::size_t>(k)];
+    col.resize(active_.size());
     for (std::size_t i = 0; i < active_.size(); ++i)
-      col[static_cast<Eigen::Index>(i)] =
-          model_.approach_from(model_.d(c_.starts[static_cast<std::size_t>(active_[i])], end));
+      col[i] = model_.approach_from(model_.d(c_.starts[static_cast<std::size_t>(active_[i])], end));
   }
 
   // Pushes robot m's best quadruple, the lexicographically least (cost, n, p) over start
-  // cells, unheaped; false if it has none.
+  // cells, unheaped; false if it has none. One pass over the start cells (ties: lower n, then
+  // lower p, i.e. the first).
   bool queue(int m) {
     Robot& r = robots_[static_cast<std::size_t>(m)];
     ++r.stamp;
-    if (active_.empty()) return false;
-    // Vectorised C_AS[:, m] + best[:] and its minimum; then one scan for the lowest start cell
-    // among the lowest task at that cost (ties: lower n, then lower p).
-    total_ = c_as_.col(m) + best_cost_;
-    const double best = total_.minCoeff();
-    int bi = -1;
-    for (Eigen::Index i = 0; i < total_.size(); ++i)
-      if (total_[i] == best && (bi < 0 || best_task_[static_cast<std::size_t>(i)] <
-                                              best_task_[static_cast<std::size_t>(bi)]))
-        bi = static_cast<int>(i);
-    if (bi < 0 || best == kInf) return false;
-    const auto bu = static_cast<std::size_t>(bi);
-    const SlotState& s = slots_[static_cast<std::size_t>(best_slot_[bu])];
-    global_.push_back({best, m, best_task_[bu], c_.starts[static_cast<std::size_t>(active_[bu])],
-                       s.best.q, r.stamp});
+    const std::size_t n = active_.size();
+    if (n == 0) return false;
+    double best = kInf;
+    std::size_t bi = 0;
+    const double* best_cost = best_cost_.data();
+    auto consider = [&](std::size_t i, double total) {
+      if (total < best || (total == best && best_task_[i] < best_task_[bi])) {
+        best = total;
+        bi = i;
+      }
+    };
+    const int k = column_of_[static_cast<std::size_t>(m)];
+    if (k >= 0) {
+      const double* col = columns_[static_cast<std::size_t>(k)].data();
+      for (std::size_t i = 0; i < n; ++i) consider(i, col[i] + best_cost[i]);
+    } else {
+      const std::uint16_t* d0 = dist0_ + static_cast<std::size_t>(m) * c_.starts.size();
+      for (std::size_t i = 0; i < n; ++i)
+        consider(i, model_.approach_from(d0[static_cast<std::size_t>(active_[i])]) + best_cost[i]);
+    }
+    if (best == kInf) return false;
+    const SlotState& s = slots_[static_cast<std::size_t>(best_slot_[bi])];
+    global_.push_back(
+        {best, m, best_task_[bi], c_.starts[static_cast<std::size_t>(active_[bi])], s.best.q,
+         r.stamp});
     return true;
   }
 
@@ -472,8 +483,10 @@ class GreedyRun {
   std::vector<Robot> robots_;
   Eigen::ArrayXd best_cost_;  // per start cell
   std::vector<int> best_task_, best_slot_;
-  Eigen::ArrayXXd c_as_;  // start cells x robots
-  Eigen::ArrayXd total_;  // scratch: C_AS[:, m] + best
+  const std::uint16_t* dist0_ = nullptr;    // the context's d from sequence ends
+  std::vector<int> column_of_;              // per robot: its C_AS column, or -1 (use dist0_)
+  std::vector<std::vector<double>> columns_;  // C_AS columns of robots that moved, per start
+  int columns_used_ = 0;
   std::vector<int> dirty_;
   std::vector<int> local_;         // start index -> local index among active_, or -1
   std::vector<int> active_;        // start indices of open tasks, ascending

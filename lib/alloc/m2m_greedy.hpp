@@ -17,9 +17,12 @@
 //    type and SKU for wSKU), and by every repair of the LNS;
 //  - per start cell p its best (service cost, task) over the open tasks that may start at p
 //    (+inf once p is used): the robot-independent half of every quadruple through p;
-//  - C_AS as a dense Eigen array (start cells x robots), a column recomputed when its robot's
-//    sequence end moves; a robot's best quadruple is then one pass over the start cells,
-//    min over p of C_AS[p, m] + best[p] (lexicographic on (cost, task, p));
+//  - C_AS: for a robot still at its RobotView::sequence_end, from 16-bit distances computed once
+//    per allocation call (one distance row per start cell) and shared by every repair; for a
+//    robot whose sequence end moved, a column of its own, recomputed when it moves again. A
+//    robot's best quadruple is then one pass over the start cells, min over p of C_AS[p, m] +
+//    best[p] (lexicographic on (cost, task, p));
+//  - start cells without any (task, destination) leave a run's scans: they never get one back;
 //  - a global heap of robots keyed by their best; a key whose task, p or q got used is a lower
 //    bound (values only grow as cells are masked), so it is recomputed when it reaches the top
 //    (lazy invalidation) and the first valid top is the exact global minimum.
