@@ -50,15 +50,11 @@ Allocation literal_nearest(const AllocationProblem& problem) {
   return out;
 }
 
-}  // namespace
-
-TEST_CASE("nearest equals its literal rule on random instances", "[nearest]") {
-  Rng rng(4242);
-  test::RandomInstanceShape shape;
-  shape.max_robots = 10;
-  shape.max_tasks = 16;
-  shape.max_sets = 4;  // few sets: many tasks share them, which is what the grouping exploits
-  for (int k = 0; k < 400; ++k) {
+// `count` random instances of `shape`: the allocator's choices equal the literal rule's.
+void require_literal_on_random(std::uint64_t seed, const test::RandomInstanceShape& shape,
+                               int count) {
+  Rng rng(seed);
+  for (int k = 0; k < count; ++k) {
     const test::RandomInstance in = test::random_instance(rng, shape);
     const Allocation fast = allocate_nearest(in.problem);
     const Allocation literal = literal_nearest(in.problem);
@@ -67,12 +63,21 @@ TEST_CASE("nearest equals its literal rule on random instances", "[nearest]") {
   }
 }
 
+}  // namespace
+
+TEST_CASE("nearest equals its literal rule on random instances", "[nearest]") {
+  test::RandomInstanceShape shape;
+  shape.max_robots = 10;
+  shape.max_tasks = 16;
+  shape.max_sets = 4;  // few sets: many tasks share them, which is what the grouping exploits
+  require_literal_on_random(4242, shape, 400);
+}
+
 TEST_CASE("nearest equals its literal rule when destinations run past a start's head",
           "[nearest]") {
   // Large shared destination sets and many robots: commits take more than a head's 32 nearest
   // destinations of a start, so heads are rebuilt (doubled) from the unused cells, and a few
   // small sets run out of destinations altogether.
-  Rng rng(77);
   test::RandomInstanceShape shape;
   shape.max_height = 24;
   shape.max_width = 24;
@@ -80,11 +85,5 @@ TEST_CASE("nearest equals its literal rule when destinations run past a start's 
   shape.max_tasks = 120;
   shape.max_sets = 3;
   shape.max_set_size = 200;
-  for (int k = 0; k < 30; ++k) {
-    const test::RandomInstance in = test::random_instance(rng, shape);
-    const Allocation fast = allocate_nearest(in.problem);
-    const Allocation literal = literal_nearest(in.problem);
-    INFO("instance " << k);
-    REQUIRE(fast.sequences == literal.sequences);
-  }
+  require_literal_on_random(77, shape, 30);
 }
