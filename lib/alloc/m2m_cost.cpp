@@ -15,21 +15,27 @@ int CostModel::start_term(int n, Cell p) const {
   if (!weights_.use_sku) return 0;
   const FreeTaskView& t = problem_->tasks[static_cast<std::size_t>(n)];
   if (t.type != TaskType::Outbound || problem_->skus->count(t.sku) <= 1) return 0;
-  const std::int64_t key = std::int64_t{t.sku} * problem_->grid->size() + p;
-  const auto [it, fresh] = start_memo_.try_emplace(key, 0);
+  int& e = slot(start_memo_, t.sku, p);
   // The nearest same-SKU item is the one at p; the second-nearest measures the cluster.
-  if (fresh) it->second = problem_->skus->kth_nearest_distance(p, t.sku, 2);
-  return it->second;
+  if (e == kNotComputed) e = problem_->skus->kth_nearest_distance(p, t.sku, 2);
+  return e;
 }
 
 int CostModel::destination_term(int n, Cell q) const {
   if (!weights_.use_sku) return 0;
   const FreeTaskView& t = problem_->tasks[static_cast<std::size_t>(n)];
   if (t.type != TaskType::Inbound || problem_->skus->count(t.sku) <= 1) return 0;
-  const std::int64_t key = std::int64_t{t.sku} * problem_->grid->size() + q;
-  const auto [it, fresh] = destination_memo_.try_emplace(key, 0);
-  if (fresh) it->second = -problem_->skus->kth_nearest_distance(q, t.sku, 1);
-  return it->second;
+  int& e = slot(destination_memo_, t.sku, q);
+  if (e == kNotComputed) e = -problem_->skus->kth_nearest_distance(q, t.sku, 1);
+  return e;
+}
+
+int& CostModel::slot(std::vector<std::vector<int>>& table, int sku, Cell c) const {
+  if (table.size() <= static_cast<std::size_t>(sku))
+    table.resize(static_cast<std::size_t>(sku) + 1);
+  auto& row = table[static_cast<std::size_t>(sku)];
+  if (row.empty()) row.assign(static_cast<std::size_t>(problem_->grid->size()), kNotComputed);
+  return row[static_cast<std::size_t>(c)];
 }
 
 Cell plan_end(const AllocationProblem& problem, const Plan& plan, std::size_t m) {

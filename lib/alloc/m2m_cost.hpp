@@ -15,7 +15,7 @@
 // this order, by both the fast and the literal greedy, so their comparisons agree bit for bit.
 // (With the paper's weights 1.0 / 0.25 every cost is a small multiple of 1/4, exact in double.)
 #include <cstdint>
-#include <unordered_map>
+#include <limits>
 #include <vector>
 
 #include "alloc/allocation_problem.hpp"
@@ -71,7 +71,12 @@ class CostModel {
  private:
   const AllocationProblem* problem_;
   CostWeights weights_;
-  mutable std::unordered_map<std::int64_t, int> start_memo_, destination_memo_;
+  // Memo per SKU, one entry per grid cell (kNotComputed until asked): a hash map was rehashed and
+  // probed about 200,000 times an allocation call at 1,000 robots (every empty storage cell for
+  // each SKU of an inbound task).
+  static constexpr int kNotComputed = std::numeric_limits<int>::min();
+  int& slot(std::vector<std::vector<int>>& table, int sku, Cell c) const;
+  mutable std::vector<std::vector<int>> start_memo_, destination_memo_;
 };
 
 // Objective f (DESIGN.md §2): the sum of the costs of every allocated assignment along each
