@@ -69,21 +69,30 @@ OneToOneProblem convert_one_to_one(const AllocationProblem& problem, ConversionR
       if (!exclusive_search || !is_used(s)) starts.push_back(s);
     for (const Cell d : problem.cell_sets[static_cast<std::size_t>(task.destination_set)])
       if (!exclusive_search || !is_used(d)) destinations.push_back(d);
-    // Destinations outside, so the inner loop reads one distance row; ties are then broken
-    // explicitly to the lowest start, then the lowest destination. Unreachable pairs never win.
+    // The smaller set outside, so the inner loop reads one distance row per cell of it
+    // (d(s, d) = d(d, s) on the undirected grid; an inbound task has one start and thousands of
+    // empty storage cells, which read destination-outside was one cache miss per pair); ties
+    // are broken explicitly to the lowest start, then the lowest destination, so the order of
+    // the loops does not matter. Unreachable pairs never win.
     int best = DistanceTable::kUnreachable;
     Cell best_s = kNoCell, best_d = kNoCell;
-    for (const Cell d : destinations)
-      for (const Cell s : starts) {
-        if (s == d) continue;
-        const int cost = dist(s, d);
-        if (cost < best ||
-            (cost == best && best_s != kNoCell && (s < best_s || (s == best_s && d < best_d)))) {
-          best = cost;
-          best_s = s;
-          best_d = d;
-        }
+    const auto consider = [&](Cell s, Cell d, int cost) {
+      if (cost < best ||
+          (cost == best && best_s != kNoCell && (s < best_s || (s == best_s && d < best_d)))) {
+        best = cost;
+        best_s = s;
+        best_d = d;
       }
+    };
+    if (starts.size() < destinations.size()) {
+      for (const Cell s : starts)
+        for (const Cell d : destinations)
+          if (s != d) consider(s, d, dist(d, s));
+    } else {
+      for (const Cell d : destinations)
+        for (const Cell s : starts)
+          if (s != d) consider(s, d, dist(s, d));
+    }
     if (best_s == kNoCell) continue;                   // no valid pair: the task waits
     if (is_used(best_s) || is_used(best_d)) continue;  // Shared: an earlier task holds a cell
     used[static_cast<std::size_t>(best_s)] = 1;
