@@ -427,9 +427,8 @@ class GreedyRun {
     }
     if (best == kInf) return false;
     const SlotState& s = slots_[static_cast<std::size_t>(best_slot_[bi])];
-    global_.push_back(
-        {best, m, best_task_[bi], c_.starts[static_cast<std::size_t>(active_[bi])], s.best.q,
-         r.stamp});
+    global_.push_back({best, m, best_task_[bi], c_.starts[static_cast<std::size_t>(active_[bi])],
+                       s.best.q, r.stamp});
     return true;
   }
 
@@ -483,8 +482,8 @@ class GreedyRun {
   std::vector<Robot> robots_;
   Eigen::ArrayXd best_cost_;  // per start cell
   std::vector<int> best_task_, best_slot_;
-  const std::uint16_t* dist0_ = nullptr;    // the context's d from sequence ends
-  std::vector<int> column_of_;              // per robot: its C_AS column, or -1 (use dist0_)
+  const std::uint16_t* dist0_ = nullptr;      // the context's d from sequence ends
+  std::vector<int> column_of_;                // per robot: its C_AS column, or -1 (use dist0_)
   std::vector<std::vector<double>> columns_;  // C_AS columns of robots that moved, per start
   int columns_used_ = 0;
   std::vector<int> dirty_;
