@@ -69,6 +69,14 @@ struct GreedyContext::Impl {
   std::vector<int> allocatable;               // tasks with both sets non-empty
   // Lazily filled caches: a context serves one allocation call on one thread.
   mutable std::vector<SlotOrder> orders;  // per slot
+  // d(sequence_end of robot m, start pidx) at [m * starts.size() + pidx], built on first use: a
+  // robot whose plan is empty approaches from there in A_initial and in every repair of the LNS.
+  // 16-bit distances, not costs: a repair scans them for every robot, and at 1,000 robots and
+  // 3,300 start cells doubles were 26 MB read per repair (memory-bound); the cost is formed from
+  // the distance by the same expression as everywhere else.
+  const std::uint16_t* distances_from_sequence_end(const CostModel& model) const;
+  mutable std::vector<std::uint16_t> dist0;
+  mutable bool dist0_built = false;
 
   ~Impl() {
     auto& buffers = order_buffers();
@@ -109,6 +117,29 @@ const Candidate* GreedyContext::Impl::destination(int slot, std::size_t k,
     o.sorted = upto;
   }
   return &o.order[k];
+}
+
+const std::uint16_t* GreedyContext::Impl::distances_from_sequence_end(
+    const CostModel& model) const {
+  if (dist0_built) return dist0.data();
+  const auto& robots = model.problem().robots;
+  const std::size_t n_starts = starts.size();
+  dist0.resize(robots.size() * n_starts);
+  // One distance row per start cell, read at the robots' cells in increasing order: d(end, p) is
+  // row p at end (= d(p, end), the grid is undirected), so the reads of a row walk forward
+  // through it instead of missing the cache once per (robot, start) as robot-major reads do.
+  std::vector<int> by_cell(robots.size());
+  for (std::size_t m = 0; m < robots.size(); ++m) by_cell[m] = static_cast<int>(m);
+  std::sort(by_cell.begin(), by_cell.end(), [&](int a, int b) {
+    return robots[static_cast<std::size_t>(a)].sequence_end <
+           robots[static_cast<std::size_t>(b)].sequence_end;
+  });
+  for (std::size_t i = 0; i < n_starts; ++i)
+    for (const int m : by_cell)
+      dist0[static_cast<std::size_t>(m) * n_starts + i] = static_cast<std::uint16_t>(
+          model.d(robots[static_cast<std::size_t>(m)].sequence_end, starts[i]));
+  dist0_built = true;
+  return dist0.data();
 }
 
 GreedyContext::GreedyContext(const CostModel& model)
@@ -228,15 +259,19 @@ class GreedyRun {
     }
     slots_.resize(c_.slots.size());
     for (const int k : active_slots_) refresh_slot(k);
-    const std::size_t n_starts = active_.size();
-    best_cost_.resize(static_cast<Eigen::Index>(n_starts));
-    best_task_.resize(n_starts);
-    best_slot_.resize(n_starts);
-    for (std::size_t i = 0; i < n_starts; ++i) refresh_start(static_cast<int>(i));
-    c_as_.resize(static_cast<Eigen::Index>(n_starts), static_cast<Eigen::Index>(robots_.size()));
+    best_cost_.resize(static_cast<Eigen::Index>(active_.size()));
+    best_task_.resize(active_.size());
+    best_slot_.resize(active_.size());
+    for (std::size_t i = 0; i < active_.size(); ++i) refresh_start(static_cast<int>(i));
+    compact_starts();
+    // Robots still at their sequence end read d from the context; the others get a C_AS
+    // column of their own, filled from the distance table.
+    dist0_ = c_.distances_from_sequence_end(model_);
+    column_of_.assign(robots_.size(), -1);
+    columns_used_ = 0;
     for (std::size_t m = 0; m < robots_.size(); ++m) {
       if (robots_[m].count >= problem_.beta) continue;
-      fill_column(static_cast<int>(m));
+      if (robots_[m].end != problem_.robots[m].sequence_end) fill_column(static_cast<int>(m));
       queue(static_cast<int>(m));
     }
     std::make_heap(global_.begin(), global_.end(), after);
@@ -284,6 +319,36 @@ class GreedyRun {
 
   bool used(Cell c) const { return used_[static_cast<std::size_t>(c)]; }
 
+  // Drops the start cells without any (task, destination) left, and slots that cannot give
+  // one: cells are only ever masked during a run, so they never get one back, and every robot's
+  // scan skips them. (A repair keeps every unallocated task open; on warehouse-20-40-10-2-1
+  // most are outbound tasks without a free station, thousands of start cells.) Order is kept,
+  // so local indices still follow increasing cells.
+  void compact_starts() {
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < active_.size(); ++i) {
+      const auto pidx = static_cast<std::size_t>(active_[i]);
+      if (best_cost_[static_cast<Eigen::Index>(i)] == kInf) {
+        local_[pidx] = -1;
+        continue;
+      }
+      active_[kept] = active_[i];
+      best_cost_[static_cast<Eigen::Index>(kept)] = best_cost_[static_cast<Eigen::Index>(i)];
+      best_task_[kept] = best_task_[i];
+      best_slot_[kept] = best_slot_[i];
+      local_[pidx] = static_cast<int>(kept);
+      ++kept;
+    }
+    active_.resize(kept);
+    best_cost_.conservativeResize(static_cast<Eigen::Index>(kept));
+    best_task_.resize(kept);
+    best_slot_.resize(kept);
+    std::erase_if(active_slots_, [&](int slot) {
+      return !slots_[static_cast<std::size_t>(slot)].valid ||
+             local_[static_cast<std::size_t>(c_.slots[static_cast<std::size_t>(slot)].pidx)] < 0;
+    });
+  }
+
   // Moves a slot's head to its cheapest unused destination by (service cost, q).
   void refresh_slot(int slot) {
     SlotState& s = slots_[static_cast<std::size_t>(slot)];
@@ -320,34 +385,49 @@ class GreedyRun {
     }
   }
 
-  // C_AS[:, m] from robot m's sequence end.
+  // C_AS[:, m] from robot m's sequence end (which is not its RobotView::sequence_end).
   void fill_column(int m) {
     const Cell end = robots_[static_cast<std::size_t>(m)].end;
-    auto col = c_as_.col(m);
+    int& k = column_of_[static_cast<std::size_t>(m)];
+    if (k < 0) {
+      k = columns_used_++;
+      if (columns_.size() < static_cast<std::size_t>(columns_used_)) columns_.emplace_back();
+    }
+    std::vector<double>& col = columns_[static_cast<std::size_t>(k)];
+    col.resize(active_.size());
     for (std::size_t i = 0; i < active_.size(); ++i)
-      col[static_cast<Eigen::Index>(i)] =
-          model_.approach_from(model_.d(c_.starts[static_cast<std::size_t>(active_[i])], end));
+      col[i] = model_.approach_from(model_.d(c_.starts[static_cast<std::size_t>(active_[i])], end));
   }
 
   // Pushes robot m's best quadruple, the lexicographically least (cost, n, p) over start
-  // cells, unheaped; false if it has none.
+  // cells, unheaped; false if it has none. One pass over the start cells (ties: lower n, then
+  // lower p, i.e. the first).
   bool queue(int m) {
     Robot& r = robots_[static_cast<std::size_t>(m)];
     ++r.stamp;
-    if (active_.empty()) return false;
-    // Vectorised C_AS[:, m] + best[:] and its minimum; then one scan for the lowest start cell
-    // among the lowest task at that cost (ties: lower n, then lower p).
-    total_ = c_as_.col(m) + best_cost_;
-    const double best = total_.minCoeff();
-    int bi = -1;
-    for (Eigen::Index i = 0; i < total_.size(); ++i)
-      if (total_[i] == best && (bi < 0 || best_task_[static_cast<std::size_t>(i)] <
-                                              best_task_[static_cast<std::size_t>(bi)]))
-        bi = static_cast<int>(i);
-    if (bi < 0 || best == kInf) return false;
-    const auto bu = static_cast<std::size_t>(bi);
-    const SlotState& s = slots_[static_cast<std::size_t>(best_slot_[bu])];
-    global_.push_back({best, m, best_task_[bu], c_.starts[static_cast<std::size_t>(active_[bu])],
+    const std::size_t n = active_.size();
+    if (n == 0) return false;
+    double best = kInf;
+    std::size_t bi = 0;
+    const double* best_cost = best_cost_.data();
+    auto consider = [&](std::size_t i, double total) {
+      if (total < best || (total == best && best_task_[i] < best_task_[bi])) {
+        best = total;
+        bi = i;
+      }
+    };
+    const int k = column_of_[static_cast<std::size_t>(m)];
+    if (k >= 0) {
+      const double* col = columns_[static_cast<std::size_t>(k)].data();
+      for (std::size_t i = 0; i < n; ++i) consider(i, col[i] + best_cost[i]);
+    } else {
+      const std::uint16_t* d0 = dist0_ + static_cast<std::size_t>(m) * c_.starts.size();
+      for (std::size_t i = 0; i < n; ++i)
+        consider(i, model_.approach_from(d0[static_cast<std::size_t>(active_[i])]) + best_cost[i]);
+    }
+    if (best == kInf) return false;
+    const SlotState& s = slots_[static_cast<std::size_t>(best_slot_[bi])];
+    global_.push_back({best, m, best_task_[bi], c_.starts[static_cast<std::size_t>(active_[bi])],
                        s.best.q, r.stamp});
     return true;
   }
@@ -379,7 +459,8 @@ class GreedyRun {
       const int i = local_[static_cast<std::size_t>(q_at - c_.starts.begin())];
       if (i >= 0) dirty_.push_back(i);
     }
-    for (const int i : dirty_) refresh_start(i);
+    for (const int i : dirty_)
+      if (i >= 0) refresh_start(i);
 
     Robot& r = robots_[static_cast<std::size_t>(k.m)];
     r.end = k.q;
@@ -401,8 +482,10 @@ class GreedyRun {
   std::vector<Robot> robots_;
   Eigen::ArrayXd best_cost_;  // per start cell
   std::vector<int> best_task_, best_slot_;
-  Eigen::ArrayXXd c_as_;  // start cells x robots
-  Eigen::ArrayXd total_;  // scratch: C_AS[:, m] + best
+  const std::uint16_t* dist0_ = nullptr;      // the context's d from sequence ends
+  std::vector<int> column_of_;                // per robot: its C_AS column, or -1 (use dist0_)
+  std::vector<std::vector<double>> columns_;  // C_AS columns of robots that moved, per start
+  int columns_used_ = 0;
   std::vector<int> dirty_;
   std::vector<int> local_;         // start index -> local index among active_, or -1
   std::vector<int> active_;        // start indices of open tasks, ascending
