@@ -1,18 +1,21 @@
 #!/usr/bin/env bash
-# Side by side with the public PBS (issue 11): runs `m2m plan` with each PBS low level and the
-# public PBS (Jiaoyang-Li/PBS, built outside the repo) on the same instances, interleaved, and
-# appends one CSV row per run: class,instance,planner,success,seconds,soc.
+# Side by side with the public solvers (issue 11): runs `m2m plan` (PBS with each low level, ecbs,
+# pp) and the public PBS / EECBS (Jiaoyang-Li/PBS and Jiaoyang-Li/EECBS, built outside the repo)
+# on the same instances, interleaved, and appends one CSV row per run:
+# class,instance,planner,success,seconds,soc,lower_bound.
 #   scripts/pbs_side_by_side.sh M2M REF_PBS INST_DIR OUT.csv SECONDS COUNT PLANNERS CLASS...
 # CLASS is MAP_STEM-N with INST_DIR/MAP_STEM.map and INST_DIR/MAP_STEM-N-i.scen from `m2m scen`;
-# PLANNERS is a comma list of sipp, astar, ref. Ours runs on the .map file written by `m2m scen`
-# as layout / map spec (the public PBS reads INST_DIR/MAP_STEM.map, the same cells).
+# PLANNERS is a comma list of sipp, astar (our PBS and its low level), ecbs, pp (our planners at
+# their defaults; ecbs w = 1.2), ref (the public PBS, REF_PBS) and eecbs (the public EECBS driver,
+# the binary in $EECBS, its defaults: w = 1.2). Ours runs on the .map file written by `m2m scen`
+# as layout / map spec (the public solvers read INST_DIR/MAP_STEM.map, the same cells).
 # Times are CPU times, so that a loaded machine does not skew the ratio: ours = m2m plan's
-# cpu_ms, the plan call's (lazy distance rows included); the public PBS = its own reported runtime
-# (clock(), its heuristics excluded).
+# cpu_ms, the plan call's (lazy distance rows included); the public solvers = their own reported
+# runtime (clock(), their heuristics / preprocessing excluded). lower_bound: ecbs and eecbs only.
 set -euo pipefail
 m2m=$1 ref=$2 dir=$3 out=$4 secs=$5 count=$6 planners=$7
 shift 7
-[ -f "$out" ] || echo "class,instance,planner,success,seconds,soc" >"$out"
+[ -f "$out" ] || echo "class,instance,planner,success,seconds,soc,lower_bound" >"$out"
 for cls in "$@"; do
   stem=${cls%-*} n=${cls##*-}
   spec=$stem
@@ -20,6 +23,7 @@ for cls in "$@"; do
   for i in $(seq 1 "$count"); do
     scen=$dir/$cls-$i.scen
     for p in ${planners//,/ }; do
+      lb=
       if [ "$p" = ref ]; then
         line=$(cd "$dir" && timeout $((secs + 30)) "$ref" -m "$stem.map" -a "$scen" -k "$n" \
           -t "$secs" 2>/dev/null | grep -E "Succeed|Timeout|No solutions|Nodesout" || true)
@@ -28,15 +32,32 @@ for cls in "$@"; do
         ok=0
         [ "$status" = Succeed ] && ok=1
         [ $ok = 1 ] || soc=
-        echo "$cls,$i,ref,$ok,$t,$soc" >>"$out"
+      elif [ "$p" = eecbs ]; then
+        stats=$(mktemp)
+        rm -f "$stats"
+        (cd "$dir" && timeout $((secs + 30)) "$EECBS" -m "$stem.map" -a "$scen" -k "$n" \
+          -t "$secs" --suboptimality=1.2 -s 0 -o "$stats" >/dev/null 2>&1) || true
+        # Its stats row: runtime, 4 counters, solution cost (< 0 when unsolved), min f value, ...
+        IFS=, read -r t _ _ _ _ soc lb _ < <(sed -n 2p "$stats" 2>/dev/null) || true
+        rm -f "$stats"
+        ok=0
+        [ -n "${soc:-}" ] && [ "${soc%%.*}" -ge 0 ] && ok=1
+        [ $ok = 1 ] || soc= lb=
       else
-        line=$(timeout $((secs + 30)) "$m2m" plan "$spec" "$scen" -t "$secs" \
-          -p "{low_level: $p}" 2>/dev/null || true)
+        case $p in
+          sipp | astar) args=(-p "{low_level: $p}") ;;
+          *) args=(--planner "$p") ;;
+        esac
+        line=$(timeout $((secs + 30)) "$m2m" plan "$spec" "$scen" -t "$secs" "${args[@]}" \
+          2>/dev/null || true)
         ok=$(sed -n 's/.*success=\([01]\).*/\1/p' <<<"$line")
         ms=$(sed -n 's/.*cpu_ms=\([0-9.e+-]*\).*/\1/p' <<<"$line")
         soc=$(sed -n 's/.*soc=\([0-9]*\).*/\1/p' <<<"$line")
-        echo "$cls,$i,$p,${ok:-0},$(awk "BEGIN{print ${ms:-0}/1000}"),$soc" >>"$out"
+        lb=$(sed -n 's/.*lower_bound=\([0-9]*\).*/\1/p' <<<"$line")
+        t=$(awk "BEGIN{print ${ms:-0}/1000}")
+        ok=${ok:-0}
       fi
+      echo "$cls,$i,$p,$ok,${t:-0},$soc,$lb" >>"$out"
       tail -1 "$out"
     done
   done

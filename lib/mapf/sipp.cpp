@@ -30,10 +30,13 @@ constexpr int kNever = std::numeric_limits<int>::max();
 std::size_t slot_of(int interval, int visit) {
   return 2 * static_cast<std::size_t>(interval) + (visit == kNever ? 1 : 0);
 }
-// The heap's tie-break after f: the first goal visit, then the conflicts (clamped to share the
-// heap's 21-bit field; beyond the clamp the ties are arbitrary, the cost is still optimal).
+// The heap's tie-break after f: the soft conflicts, then the first goal visit (clamped to share
+// the heap's 21-bit field; beyond the clamp the ties are arbitrary, the cost is still optimal).
+// Conflicts first, as the public PBS's focal order: with the visit first, PBS found no solution
+// within 1,500 nodes on 3 of 10 restricted-61x100 / 150 instances, with conflicts first on 2
+// (docs/PLANNERS.md); lifelong throughput is the same (CI sweep).
 int rank(int visit, int conflicts) {
-  return (std::min(visit, 1023) << 11) | std::min(conflicts, 2047);
+  return (std::min(conflicts, 2047) << 10) | std::min(visit, 1023);
 }
 }  // namespace
 

@@ -23,10 +23,10 @@
 // a path that passes the goal, steps aside for a hard robot and returns is kept). Keeping only the
 // earliest arrival lost 1-5% of lifelong throughput against the space-time A*, whose deep-first
 // tie-break reaches the goal early by itself (docs/PLANNERS.md). The earliest arrival per interval
-// is always kept, so the cost stays optimal. Soft conflicts (robots of no priority relation) break
-// the remaining ties: a transition counts the soft robots met while waiting at u, at v on arrival
-// and swapped with on the way, so the count is a heuristic, not the minimum over all shortest
-// paths.
+// is always kept, so the cost stays optimal. The heap breaks ties in f by soft conflicts (robots of
+// no priority relation) first, then by the first visit: a transition counts the soft robots met
+// while waiting at u, at v on arrival and swapped with on the way, so the count is a heuristic,
+// not the minimum over all shortest paths.
 #include <cstdint>
 #include <limits>
 #include <vector>
