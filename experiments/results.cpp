@@ -66,6 +66,7 @@ nlohmann::json run_entry(const RunSpec& spec, const std::string& planner, const 
       {"planner_failures", m.planner_failures},
       {"deadlock_exchanges", m.deadlock_exchanges},
       {"fallback_plans", m.fallback_plans},
+      {"windowed_plans", m.windowed_plans},
       {"throughput_series",
        {{"window_ticks", m.window_ticks}, {"per_min", m.throughput_series_per_min()}}},
       {"wall_time_s", m.wall_time_s},

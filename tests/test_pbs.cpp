@@ -16,11 +16,13 @@
 #include "mapf/scen.hpp"
 #include "util/input_error.hpp"
 #include "util/rng.hpp"
+#include "window_validation.hpp"
 
 namespace {
 
 using m2m::Cell;
 using m2m::Path;
+using m2m::test::validate_window;
 
 m2m::Grid make_grid(const std::vector<std::string>& rows) {
   return m2m::test::grid_from_rows(rows);
@@ -240,19 +242,6 @@ RandomInstance random_instance(m2m::Rng& rng) {
   ins.starts = draw(region);
   ins.goals = draw(region);
   return ins;
-}
-
-// The first `w + 1` ticks of a windowed plan, as a full plan the validator can check.
-std::string validate_window(const m2m::Grid& grid, const std::vector<Cell>& starts,
-                            const std::vector<Path>& paths, int w) {
-  std::vector<Path> cut;
-  std::vector<Cell> ends;
-  for (const Path& p : paths) {
-    cut.emplace_back(p.begin(), p.begin() + std::min<std::ptrdiff_t>(
-                                                static_cast<std::ptrdiff_t>(p.size()), w + 1));
-    ends.push_back(cut.back().back());
-  }
-  return m2m::validate_plan(grid, starts, ends, cut, w);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <set>
 #include <tuple>
 #include <utility>
@@ -42,6 +43,13 @@ struct CtNode {
   int conflicts = 0;  // conflicting robot pairs
 };
 
+// Adds the work counts of an earlier search of the same round to `result` (windowed fallback).
+void add_search_counts(PlanResult& result, const PlanResult& earlier) {
+  result.nodes += earlier.nodes;
+  result.low_level_calls += earlier.low_level_calls;
+  result.seconds += earlier.seconds;
+}
+
 Cell at_time(const Path& p, int t) {
   return p[static_cast<std::size_t>(std::min<int>(t, static_cast<int>(p.size()) - 1))];
 }
@@ -53,6 +61,7 @@ class EcbsSearch {
         budget_(budget),
         w_(options.w),
         n_(static_cast<int>(problem.starts.size())),
+        window_(options.window > 0 ? options.window : std::numeric_limits<int>::max()),
         low_(*problem.grid, *problem.dist),
         soft_(problem.grid->size()),
         tracker_(budget),
@@ -60,6 +69,7 @@ class EcbsSearch {
         occupant_(2, std::vector<int>(static_cast<std::size_t>(problem.grid->size()), -1)) {}
 
   PlanResult run() {
+    if (window_ < std::numeric_limits<int>::max()) result_.valid_for = window_;
     if (!plan_root()) return finish();
     while (!open_.empty() && !tracker_.exhausted()) {
       const int id = std::get<2>(*focal_.begin());
@@ -137,9 +147,11 @@ class EcbsSearch {
   // the nodes on the 27x50 restricted map and solved an instance plain earliest-first did not
   // in 60 s (results/planners/one_shot_ecbs_pp.md): a robot resting in a 1-wide aisle blocks
   // every robot that must pass, and one length constraint removes all those conflicts at once.
+  // In windowed mode the sweep ends at the window.
   std::pair<int, Conflict> analyse() {
     int longest = 0;
     for (const Path* p : paths_) longest = std::max(longest, static_cast<int>(p->size()) - 1);
+    longest = std::min(longest, window_);
     std::vector<std::uint64_t> pairs;
     Conflict first;
     bool found = false, found_target = false;
@@ -259,7 +271,9 @@ class EcbsSearch {
     }
   }
 
-  static void add_constraint(AgentConstraints& out, const Constraint& c) {
+  // In windowed mode a target constraint (not at g from t on) binds only up to the window: a
+  // robot may pass a resting robot's goal after it, as it may pass the robot itself.
+  void add_constraint(AgentConstraints& out, const Constraint& c) const {
     switch (c.kind) {
       case Constraint::Kind::kVertex:
         out.vertex.emplace_back(c.to, c.t);
@@ -268,7 +282,11 @@ class EcbsSearch {
         out.edge.emplace_back(c.from, c.to, c.t);
         break;
       case Constraint::Kind::kFromTime:
-        out.from_time.emplace_back(c.to, c.t);
+        if (window_ == std::numeric_limits<int>::max()) {
+          out.from_time.emplace_back(c.to, c.t);
+        } else {
+          for (int t = c.t; t <= window_; ++t) out.vertex.emplace_back(c.to, t);
+        }
         break;
       case Constraint::Kind::kFinishAfter:
         out.finish_after = std::max(out.finish_after, c.t);
@@ -310,7 +328,7 @@ class EcbsSearch {
   const PlanningProblem& problem_;
   Budget budget_;
   double w_;
-  int n_;
+  int n_, window_;
   FocalSpaceTimeSearch low_;
   ReservationTable soft_;
   BudgetTracker tracker_;
@@ -334,8 +352,22 @@ class EcbsSearch {
 
 PlanResult solve_ecbs(const PlanningProblem& problem, const Budget& budget,
                       const EcbsOptions& options) {
-  EcbsSearch search(problem, budget, options);
-  return search.run();
+  if (options.window > 0 || options.fallback_window <= 0) {
+    EcbsSearch search(problem, budget, options);
+    return search.run();
+  }
+  Budget full = budget;
+  if (options.fallback_after > 0)
+    full.iterations = std::min(full.iterations, options.fallback_after);
+  EcbsSearch search(problem, full, options);
+  PlanResult result = search.run();
+  if (result.success) return result;
+  EcbsOptions windowed = options;
+  windowed.window = options.fallback_window;
+  windowed.fallback_window = 0;
+  PlanResult fallback = solve_ecbs(problem, budget, windowed);
+  add_search_counts(fallback, result);
+  return fallback;
 }
 
 }  // namespace m2m

@@ -23,7 +23,12 @@
 //    search is CBS and its plan is optimal.
 // It stops at the first conflict-free node from FOCAL, or fails when OPEN empties or the budget
 // ends (iterations = high-level nodes expanded; wall time, also checked inside the low level).
-// Plans are full: valid_for is unbounded.
+// Plans are full (valid_for unbounded) unless EcbsOptions::window is set: then conflicts after
+// the window are left alone, as in windowed PBS (mapf/pbs.hpp), and the lower bound certifies
+// the cost of that relaxed problem only. A failed full-horizon round can fall back to windowed
+// mode (EcbsOptions::fallback_window; docs/PLANNERS.md, "Lifelong failures").
+#include <cstdint>
+
 #include "mapf/planner.hpp"
 #include "util/budget.hpp"
 
@@ -31,6 +36,14 @@ namespace m2m {
 
 struct EcbsOptions {
   double w = 1.2;  // suboptimality bound, >= 1 (the public EECBS driver's default)
+  // Windowed mode (RHCR, Li et al. AAAI 2021): only conflicts at times <= window are resolved;
+  // the plan is collision-free for `window` ticks (valid_for). 0: full paths.
+  int window = 0;
+  // Failure recovery for lifelong runs: when the full-horizon search fails within its first
+  // `fallback_after` high-level nodes (0: within the whole budget), search again in windowed
+  // mode with this window, on the whole budget. 0: off.
+  int fallback_window = 0;
+  std::int64_t fallback_after = 0;
 };
 
 PlanResult solve_ecbs(const PlanningProblem& problem, const Budget& budget,

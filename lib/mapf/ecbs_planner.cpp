@@ -1,5 +1,7 @@
 #include "mapf/ecbs_planner.hpp"
 
+#include <cstdint>
+#include <limits>
 #include <utility>
 
 namespace m2m {
@@ -8,6 +10,9 @@ EcbsParams read_ecbs_params(ParamReader& reader) {
   EcbsParams p;
   reader.read("budget", p.budget);
   reader.read("w", p.w, 1.0, 10.0);
+  reader.read("fallback_window", p.fallback_window, 0, 1000000);
+  reader.read("fallback_after", p.fallback_after, std::int64_t{0},
+              std::numeric_limits<std::int64_t>::max());
   return p;
 }
 
@@ -15,7 +20,11 @@ EcbsPlanner::EcbsPlanner(EcbsParams params, nlohmann::json echo)
     : params_(params), echo_(std::move(echo)) {}
 
 PlanResult EcbsPlanner::plan(const PlanningProblem& problem, const Budget& budget) {
-  return solve_ecbs(problem, budget, EcbsOptions{params_.w});
+  EcbsOptions options;
+  options.w = params_.w;
+  options.fallback_window = params_.fallback_window;
+  options.fallback_after = params_.fallback_after;
+  return solve_ecbs(problem, budget, options);
 }
 
 void register_ecbs_planner(PlannerRegistry& registry) {

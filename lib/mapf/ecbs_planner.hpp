@@ -13,9 +13,13 @@ struct EcbsParams {
   // hopeless search from filling memory before the clock ends it.
   Budget budget{1000000, 1.0};
   double w = 1.2;  // suboptimality bound in [1, 10]
+  // Lifelong failure recovery (EcbsOptions): after `fallback_after` high-level nodes (0: the whole
+  // budget) without a full-horizon plan, search with window `fallback_window` (0: off).
+  int fallback_window = 0;
+  std::int64_t fallback_after = 0;
 };
 
-// Reads {budget: {iterations, time_limit_s}, w}.
+// Reads {budget: {iterations, time_limit_s}, w, fallback_window, fallback_after}.
 EcbsParams read_ecbs_params(ParamReader& reader);
 
 class EcbsPlanner : public Planner {

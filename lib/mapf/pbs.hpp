@@ -16,6 +16,7 @@
 // Windowed mode (RHCR, Li et al. AAAI 2021): with window w > 0 only conflicts at times <= w are
 // resolved and the low level ignores other robots after w; paths still reach the goals, and the
 // plan is collision-free for the first w ticks (PlanResult::valid_for = w).
+// The pbs plugin uses it to recover lifelong rounds that full PBS cannot solve (pbs_planner.hpp).
 #include <cstdint>
 
 #include "mapf/planner.hpp"

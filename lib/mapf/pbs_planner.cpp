@@ -14,6 +14,7 @@ PbsParams read_pbs_params(ParamReader& reader) {
   reader.read("low_level", low_level, {"sipp", "astar"});
   p.low_level = low_level == "astar" ? PbsLowLevel::kAStar : PbsLowLevel::kSipp;
   reader.read("restarts", p.restarts, 0, 1000000);
+  reader.read("fallback_window", p.fallback_window, 0, 1000000);
   if (p.window > 0 && p.replan_every > p.window)
     reader.fail("replan_every", std::string("expected at most window (") +
                                     std::to_string(p.window) +
@@ -34,6 +35,7 @@ nlohmann::json default_echo(const PbsParams& p) {
   j["replan_every"] = p.replan_every;
   j["low_level"] = p.low_level == PbsLowLevel::kAStar ? "astar" : "sipp";
   j["restarts"] = p.restarts;
+  j["fallback_window"] = p.fallback_window;
   return j;
 }
 
@@ -43,11 +45,20 @@ PbsPlanner::PbsPlanner(PbsParams params, nlohmann::json echo)
     : params_(params), echo_(echo.is_null() ? default_echo(params_) : std::move(echo)) {}
 
 PlanResult PbsPlanner::plan(const PlanningProblem& problem, const Budget& budget) {
+  return solve_pbs(problem, budget, options(params_.window));
+}
+
+PlanResult PbsPlanner::recover(const PlanningProblem& problem, const Budget& budget) {
+  if (params_.fallback_window == 0 || params_.window > 0) return {};
+  return solve_pbs(problem, budget, options(params_.fallback_window));
+}
+
+PbsOptions PbsPlanner::options(int window) const {
   PbsOptions options;
-  options.window = params_.window;
+  options.window = window;
   options.low_level = params_.low_level;
   options.restarts = params_.restarts;
-  return solve_pbs(problem, budget, options);
+  return options;
 }
 
 void register_pbs_planner(PlannerRegistry& registry) {

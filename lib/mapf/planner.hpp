@@ -50,6 +50,12 @@ class Planner {
   // Windowed planners ask to be called again after this many ticks (0: only when a path is
   // exhausted or a goal changed).
   virtual int replan_period() const { return 0; }
+  // A plan for a round that plan() and the simulation's own retries (idle robots sent home,
+  // deadlock breaking) could not solve, e.g. a windowed plan (valid_for bounded); failure (the
+  // default) lets the simulation use its emergency fallback.
+  virtual PlanResult recover(const PlanningProblem& /*problem*/, const Budget& /*budget*/) {
+    return {};
+  }
 };
 
 using PlannerRegistry = Registry<Planner>;  // Registry<Planner> registry("planner");

@@ -37,6 +37,7 @@ struct RunMetrics {
   std::int64_t planner_calls = 0;
   std::int64_t planner_failures = 0;    // planner calls that failed, retries included
   std::int64_t fallback_plans = 0;      // joint plans from mapf/prioritized_planning.hpp
+  std::int64_t windowed_plans = 0;      // planner plans adopted with a bounded valid_for
   std::int64_t deadlock_exchanges = 0;  // sim/deadlock_breaking.hpp
   std::int64_t collisions = 0;          // always 0: a collision stops the run (hard error)
   int window_ticks = 600;

@@ -237,7 +237,10 @@ void Simulation::plan() {
     problem.goals = goals = current_goals();
     result = planner_.plan(problem, planner_.budget());
   }
+  if (!result.success) result = planner_.recover(problem, planner_.budget());
   if (!result.success) ++metrics_.planner_failures;
+  if (result.success && result.valid_for < std::numeric_limits<int>::max())
+    ++metrics_.windowed_plans;
   if (!result.success && params_.deadlock_breaking) {
     // Robots nearest their goals first: they are the likeliest to get them.
     std::vector<int> order(robots_.size());
