@@ -1,7 +1,10 @@
 # The paper's PBS-vs-ECBS claim (Section IV-D; issue 11), one of three configs that differ only in
 # the planner (pbs / ecbs / pp), since the planner is one top-level key per config, not a sweep
 # dimension: M2M and M2M-wSKU on the three 27x50 layouts at 30% inventory density, 40 robots,
-# 8 simulated hours, 5 seeds, every planner at its defaults (1 s of wall time per call).
+# 8 simulated hours, 5 seeds, every planner at its defaults (1 s of wall time per call), except
+# ECBS's lifelong failure recovery, which is off by default (docs/PLANNERS.md, "Lifelong
+# failures"): a full-horizon search that finds no plan within 50 high-level nodes gives way to a
+# windowed search (conflicts within 10 ticks; the simulation replans when the window ends).
 # Reproduce: build/bin/m2m run configs/planner_comparison_ecbs.yaml
 name: planner-comparison-ecbs
 output: results/planners/lifelong_ecbs.json
@@ -12,5 +15,5 @@ sweep:
   density: [0.3]
   agents: [40]
   method: [m2m, m2m-wsku]
-planner: ecbs
+planner: {name: ecbs, fallback_window: 10, fallback_after: 50}
 tasks: {release_per_tick: 4, max_active: 120, skus: 30}
