@@ -30,7 +30,8 @@ PlanResult EcbsPlanner::plan(const PlanningProblem& problem, const Budget& budge
 void register_ecbs_planner(PlannerRegistry& registry) {
   registry.add({"ecbs",
                 "Enhanced CBS (Barer et al. 2014), focal search at both levels, sum of costs <= "
-                "w x lower bound (w)",
+                "w x lower bound (w); optional lifelong fallback to a conflict window "
+                "(fallback_window, fallback_after)",
                 [](ParamReader& reader) -> std::unique_ptr<Planner> {
                   const EcbsParams p = read_ecbs_params(reader);
                   return std::make_unique<EcbsPlanner>(p, reader.echo());

@@ -64,7 +64,8 @@ PbsOptions PbsPlanner::options(int window) const {
 void register_pbs_planner(PlannerRegistry& registry) {
   registry.add({"pbs",
                 "Priority-Based Search (Ma et al. 2019), SIPP or space-time A* low level "
-                "(low_level); optional RHCR window (window, replan_every)",
+                "(low_level); optional RHCR window (window, replan_every); failed lifelong rounds "
+                "recovered with a window (fallback_window, default 10)",
                 [](ParamReader& reader) -> std::unique_ptr<Planner> {
                   const PbsParams p = read_pbs_params(reader);
                   return std::make_unique<PbsPlanner>(p, reader.echo());
