@@ -1,8 +1,8 @@
 # Ablation (issue 14) on the restricted 27x50 layout (the paper's Table III map): the LNS budget
 # of m2m per allocation call in {0, 100 (= m2m) iterations} beside lns-pbs and central, 30% and 90%,
-# 40 robots, 8 simulated hours, 5 seeds. Made with the current planner (PBS on SIPP, branching on
-# the last conflict); results/ablation/beta_m2m_restricted.json and lns_budget_m2m_restricted.json
-# hold the beta and the 0/10-iteration runs made at commit b1dba67 (space-time A*, earliest
+# 40 robots, 8 simulated hours, 5 seeds, with the current planner (PBS on SIPP, branching on the
+# last conflict). NOT RUN YET (CPU ran out in session 5). results/ablation/beta_m2m_restricted.json
+# and lns_budget_m2m_restricted.json hold the beta and the 0/10-iteration runs made at commit b1dba67 (space-time A*, earliest
 # conflict), each file paired within itself. Its m2m and lns-pbs runs also give the explanatory
 # metrics of the beta = 3 methods for all 5 seeds. 1,000 iterations cost ~30 ms per call (~15 min
 # of CPU per run): configs/ablation_lns_long_budgets.yaml runs them, and 1 s of wall time, shorter.
