@@ -234,17 +234,19 @@ SweepOutcome run_sweep(const ExperimentConfig& config, const RunnerOptions& opti
     // so, since rewriting the file drops them (e.g. resuming a seed-1 file with seeds: [2]).
     int foreign = 0;
     std::string example;
-    for (const auto& r : previous["runs"])
-      if (!wanted.count(run_key(r)) && foreign++ == 0) example = run_key(r);
+    for (const auto& r : previous["runs"]) {
+      const std::string key = run_key(r);
+      if (!wanted.count(key)) {
+        if (foreign++ == 0) example = key;
+      } else if (r.value("status", "") == "ok" && done_keys.insert(key).second) {
+        done.push_back(r);
+      }
+    }
     if (foreign > 0)
       std::fprintf(stderr,
                    "%s: warning: %d run(s) that %s does not list (e.g. %s) are not kept; to keep "
                    "them, write to another output and combine the files with `m2m merge`\n",
                    output.c_str(), foreign, config.file.c_str(), example.c_str());
-    for (const auto& r : previous["runs"])
-      if (r.value("status", "") == "ok" && wanted.count(run_key(r)) &&
-          done_keys.insert(run_key(r)).second)
-        done.push_back(r);
   }
   std::vector<RunSpec> todo;
   for (const RunSpec& r : runs)
