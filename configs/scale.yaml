@@ -6,9 +6,11 @@
 # 3 tasks a robot; here 1.2, so that 1,000 robots see the issue's N = 1,200).
 # Map paths are taken as given (relative to the working directory): run from the repo root, with
 # the data checkout beside it (../shared/data/maps).
-# Run: nice -n 10 /usr/bin/time -v build/bin/m2m run configs/scale.yaml
+# The paper's 125x150 layouts hold at most 900 robots: configs/scale_125x150.yaml sweeps them.
+# Run: nice -n 10 /usr/bin/time -v build/bin/m2m run configs/scale.yaml -j 1
+#      (and configs/scale_pbs.yaml, configs/scale_125x150.yaml), then
 #      /usr/bin/python3 scripts/plot_scale.py results/scale/scale.json results/scale/scale_pbs.json \
-#        results/scale/throughput_vs_fleet.png
+#        results/scale/scale_125x150.json results/scale/throughput_vs_fleet.png
 name: scale
 output: results/scale/scale.json
 seeds: [1]
@@ -17,7 +19,7 @@ sweep:
   map: [../shared/data/maps/movingai/warehouse-20-40-10-2-1.map]
   density: [0.3]
   agents: [250, 500, 1000, 2000]
-  method: [nearest, m2m]
+  method: [nearest, central, m2m]
 planner: {name: pibt}
 methods:
   m2m: {budget: {iterations: 100, time_limit_s: 1.0}}

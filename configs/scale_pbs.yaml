@@ -16,7 +16,7 @@ ticks: 500
 sweep:
   map: [../shared/data/maps/movingai/warehouse-20-40-10-2-1.map]
   density: [0.3]
-  agents: [250, 500]
+  agents: [250, 500, 1000, 2000]
   method: [nearest, m2m]
 planner: {name: pbs, window: 10, replan_every: 5}
 methods:

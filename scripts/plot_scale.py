@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""Throughput and simulation speed against fleet size, one line per (planner, method).
+"""Throughput and simulation speed against fleet size, one line per (map, planner, method).
 
 Usage: /usr/bin/python3 scripts/plot_scale.py RESULTS.json [RESULTS.json ...] OUT.png
 
 Reads every run of the given results files (schema m2m.results.v1), averages the seeds of each
-(planner, method, agents) and draws two panels: throughput (tasks per simulated minute) and ticks
+(map, planner, method, agents) and draws two panels: throughput (tasks per simulated minute) and ticks
 per second of wall time, both against the number of robots. Needs Debian's python3-matplotlib
 (scripts/setup.sh --plots). Prints the table it plots.
 """
@@ -21,7 +21,7 @@ def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
     *inputs, out = sys.argv[1:]
-    points = {}  # (planner, method) -> agents -> [(throughput, ticks_per_s)]
+    points = {}  # (map, planner, method) -> agents -> [(throughput, ticks_per_s)]
     for path in inputs:
         with open(path) as f:
             doc = json.load(f)
@@ -31,19 +31,20 @@ def main():
             if r.get("status") != "ok":
                 continue
             speed = r["ticks"] / r["wall_time_s"] if r.get("wall_time_s") else float("nan")
-            key = (r["planner"], r["method"])
+            map_name = r["map"].rsplit("/", 1)[-1].removesuffix(".map")
+            key = (map_name, r["planner"], r["method"])
             points.setdefault(key, {}).setdefault(r["agents"], []).append(
                 (r["throughput_per_min"], speed)
             )
-    fig, (ax_t, ax_s) = plt.subplots(1, 2, figsize=(10, 4))
-    print("planner method agents throughput_per_min ticks_per_s")
-    for (planner, method), by_agents in sorted(points.items()):
+    fig, (ax_t, ax_s) = plt.subplots(1, 2, figsize=(12, 5))
+    print("map planner method agents throughput_per_min ticks_per_s")
+    for (map_name, planner, method), by_agents in sorted(points.items()):
         agents = sorted(by_agents)
         thr = [sum(p[0] for p in by_agents[a]) / len(by_agents[a]) for a in agents]
         spd = [sum(p[1] for p in by_agents[a]) / len(by_agents[a]) for a in agents]
         for a, t, s in zip(agents, thr, spd):
-            print(f"{planner} {method} {a} {t:.2f} {s:.2f}")
-        label = f"{method} + {planner}"
+            print(f"{map_name} {planner} {method} {a} {t:.2f} {s:.2f}")
+        label = f"{method} + {planner}, {map_name}"
         ax_t.plot(agents, thr, marker="o", label=label)
         ax_s.plot(agents, spd, marker="o", label=label)
     ax_t.set_xlabel("robots")
@@ -53,8 +54,7 @@ def main():
     ax_s.set_yscale("log")
     for ax in (ax_t, ax_s):
         ax.grid(True, alpha=0.3)
-        ax.legend()
-    fig.suptitle("warehouse-20-40-10-2-1 (123x321)")
+        ax.legend(fontsize="small")
     fig.tight_layout()
     fig.savefig(out, dpi=120)
 
