@@ -148,6 +148,7 @@ TEST_CASE("m2m scen writes home-to-endpoint instances and the map", "[cli][sipp]
   const Outcome too_many = run_cli("scen restricted -n 94 -k 1 -o '" + dir.string() + "'");
   CHECK(too_many.code == 2);
   CHECK_THAT(too_many.err, Contains("asked for 94 robots") && Contains("93 home cells"));
+  fs::remove_all(dir);
 }
 
 TEST_CASE("Replays: bad files and an unwritable --record exit with code 2", "[cli][replay]") {
