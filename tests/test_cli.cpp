@@ -86,6 +86,16 @@ TEST_CASE("A planner parameter out of range exits with code 2 naming it", "[cli]
   CHECK_THAT(o.err, Contains("ecbs_w.yaml") && Contains("planner.w") && Contains("[1, 10]"));
 }
 
+TEST_CASE("pbs restart_backtracks out of range exits with code 2 naming it", "[cli][pbs]") {
+  const fs::path bad =
+      write_temp("pbs_rb.yaml", "ticks: 10\nplanner: {name: pbs, restart_backtracks: -1}\n");
+  const Outcome o = run_cli("validate '" + bad.string() + "'");
+  CHECK(o.code == 2);
+  CHECK_THAT(o.err, Contains("pbs_rb.yaml") && Contains("planner.restart_backtracks") &&
+                        Contains("[0, 1000000000]"));
+  fs::remove(bad);
+}
+
 TEST_CASE("pbs low_level and m2m plan's scenario size are checked", "[cli][sipp]") {
   const fs::path cfg = write_temp(
       "low.yaml",

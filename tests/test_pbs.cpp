@@ -328,6 +328,13 @@ TEST_CASE("pbs plugin: parameters, defaults and registration", "[pbs]") {
   CHECK(def->params()["budget"]["time_limit_s"] == 1.0);
   CHECK(def->params()["low_level"] == "sipp");
   CHECK(def->params()["restarts"] == 0);
+  CHECK(def->params()["restart_backtracks"] == 8);
+  CHECK(registry.make("pbs", YAML::Load("{restart_backtracks: 0}"), "cfg.yaml", "planner")
+            ->params()["restart_backtracks"] == 0);
+  CHECK_THROWS_WITH(
+      registry.make("pbs", YAML::Load("{restart_backtracks: -1}"), "cfg.yaml", "planner"),
+      Catch::Contains("cfg.yaml:1") && Catch::Contains("planner.restart_backtracks") &&
+          Catch::Contains("[0, 1000000000]"));
   CHECK(registry.make("pbs", YAML::Load("{low_level: astar}"), "cfg.yaml", "planner")
             ->params()["low_level"] == "astar");
   CHECK_THROWS_WITH(
@@ -451,4 +458,38 @@ TEST_CASE("PBS restarts from a shuffled root within the budget, reproducibly", "
                                            nodes(1000), options);
   CHECK_FALSE(r.success);
   CHECK(r.nodes == 101);
+}
+
+TEST_CASE("PBS restarts a stalled tree from a shuffled root, reproducibly", "[pbs]") {
+  // The random tiny instances of the randomized test, searched with one tree
+  // (restart_backtracks 0) and with a restart after every backtrack, the cap doubling (1). Where
+  // the two differ the mechanism fired; its plans must be valid, its runs reproducible, and it
+  // must stay within the node budget.
+  const m2m::PbsLowLevel low = generate_low_level();
+  int fired = 0, solved_one_tree = 0, solved_restarts = 0;
+  for (int seed = 1; seed <= 300; ++seed) {
+    m2m::Rng rng(static_cast<std::uint64_t>(seed));
+    const RandomInstance ins = random_instance(rng);
+    const m2m::DistanceTable dist(ins.grid);
+    const m2m::PlanningProblem problem{&ins.grid, &dist, ins.starts, ins.goals};
+    m2m::PbsOptions options{0, low};
+    options.restart_backtracks = 0;
+    const m2m::PlanResult one_tree = m2m::solve_pbs(problem, nodes(2000), options);
+    options.restart_backtracks = 1;
+    const m2m::PlanResult a = m2m::solve_pbs(problem, nodes(2000), options);
+    const m2m::PlanResult b = m2m::solve_pbs(problem, nodes(2000), options);
+    INFO("seed " << seed);
+    CHECK(a.nodes <= 2000);
+    CHECK(a.success == b.success);
+    CHECK(a.nodes == b.nodes);
+    CHECK(a.paths == b.paths);
+    if (a.success) CHECK(m2m::validate_plan(ins.grid, ins.starts, ins.goals, a.paths, 0) == "");
+    solved_one_tree += one_tree.success;
+    solved_restarts += a.success;
+    // Without a backtrack both runs search the same one tree.
+    if (a.nodes != one_tree.nodes || a.paths != one_tree.paths) ++fired;
+  }
+  INFO("fired " << fired << ", solved " << solved_one_tree << " -> " << solved_restarts);
+  CHECK(fired >= 10);
+  CHECK(solved_restarts > solved_one_tree);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <optional>
@@ -25,6 +26,7 @@ struct Node {
   std::vector<std::shared_ptr<const Path>> paths;
   std::vector<std::uint64_t> higher;
   long long cost = 0;
+  int depth = 0;  // branchings from the root
   // Every conflicting pair (robots of no priority relation), in the order found: the root's by
   // pair, then each replanned robot's appended.
   std::vector<std::pair<int, int>> conflicts;
@@ -55,8 +57,13 @@ class PbsSearch {
   }
 
   // One depth-first search from a root planned in `order`; the budget and the counts of result()
-  // carry over from earlier runs.
-  PlanResult run(const std::vector<int>& order) {
+  // carry over from earlier runs. It gives up (stalled() is then true) at the backtrack after
+  // `backtrack_cap` (negative: never), where a backtrack is a node taken from the stack that is not
+  // a child of the node expanded before it.
+  PlanResult run(const std::vector<int>& order, std::int64_t backtrack_cap) {
+    stalled_ = false;
+    std::int64_t backtracks = 0;
+    int last_depth = -1;
     auto root = std::make_unique<Node>();
     root->paths.resize(static_cast<std::size_t>(n_));
     root->higher.assign(static_cast<std::size_t>(n_ * words_), 0);
@@ -74,6 +81,12 @@ class PbsSearch {
     while (!stack.empty() && !tracker_.exhausted()) {
       std::unique_ptr<Node> node = std::move(stack.back());
       stack.pop_back();
+      if (last_depth >= 0 && node->depth != last_depth + 1 && backtrack_cap >= 0 &&
+          ++backtracks > backtrack_cap) {
+        stalled_ = true;
+        break;
+      }
+      last_depth = node->depth;
       tracker_.spend();
       ++result_.nodes;
       const auto conflict =
@@ -86,6 +99,7 @@ class PbsSearch {
       std::vector<std::unique_ptr<Node>> children;
       for (const auto& [hi, lo] : {*conflict, std::pair{conflict->second, conflict->first}}) {
         auto child = std::make_unique<Node>(*node);
+        child->depth = node->depth + 1;
         add_priority(*child, hi, lo);
         if (update_plan(*child, hi, lo)) children.push_back(std::move(child));
       }
@@ -99,6 +113,7 @@ class PbsSearch {
   }
 
   bool out_of_budget() const { return tracker_.exhausted(); }
+  bool stalled() const { return stalled_; }
 
  private:
   bool is_higher(const Node& node, int j, int i) const {  // j has priority over i
@@ -240,6 +255,7 @@ class PbsSearch {
   std::vector<std::vector<std::int64_t>> stamp_;  // [t % 2][cell]: time stamp of the entry
   std::vector<std::vector<int>> agent_;           // [t % 2][cell]: robot there
   std::int64_t next_stamp_ = 0;
+  bool stalled_ = false;
   PlanResult result_;
 };
 
@@ -250,17 +266,25 @@ PlanResult solve_pbs(const PlanningProblem& problem, const Budget& budget,
   PbsSearch search(problem, budget, options);
   std::vector<int> order(problem.starts.size());
   std::iota(order.begin(), order.end(), 0);
-  PlanResult result = search.run(order);
-  // Restarts: a tree exhausted within the budget (PBS is incomplete) is searched again from a
-  // root planned in a shuffled order, which changes the root's soft tie-breaks and so its
-  // conflicts.
+  std::int64_t cap = options.restart_backtracks > 0 ? options.restart_backtracks : -1;
+  PlanResult result = search.run(order, cap);
+  // Restarts from a root planned in a shuffled order, which changes the root's soft tie-breaks
+  // and so its conflicts: after a stalled tree always, with the backtrack cap doubled (so that a
+  // tree that needs many backtracks is eventually searched to its end), and after a tree
+  // exhausted within the budget (PBS is incomplete) at most `restarts` times.
   Rng rng(options.seed);
-  for (int k = 0; k < options.restarts && !result.success && !search.out_of_budget(); ++k) {
+  int exhausted_restarts = 0;
+  while (!result.success && !search.out_of_budget()) {
+    if (search.stalled()) {
+      cap = std::min(cap, std::numeric_limits<std::int64_t>::max() / 2) * 2;
+    } else if (exhausted_restarts++ >= options.restarts) {
+      break;
+    }
     for (std::size_t i = order.size(); i > 1; --i)
       std::swap(
           order[i - 1],
           order[static_cast<std::size_t>(uniform_int(rng, 0, static_cast<std::int64_t>(i) - 1))]);
-    result = search.run(order);
+    result = search.run(order, cap);
   }
   return result;
 }

@@ -9,9 +9,17 @@
 // each against the paths of all its higher-priority robots (the low-level search, SIPP or
 // space-time A*). A child whose replanning fails is dropped; of the two children the cheaper (sum
 // of costs) is explored first. The search ends at the first conflict-free node, or fails when the
-// tree is exhausted or the budget ends (nodes expanded, wall time). A tree exhausted within the
-// budget is searched again from a root planned in a shuffled order (PbsOptions::restarts), the
-// budget shared.
+// tree is exhausted or the budget ends (nodes expanded, wall time).
+//
+// Restarts (randomized restarts of a backtracking search, Gomes, Selman & Kautz AAAI 1998): the
+// DFS either goes straight down (the solved one-shot instances of issue 11 need 0-2 backtracks in
+// 150-600 nodes) or stalls in one subtree, backtracking hundreds of times without closing,
+// because the decision that made it unsolvable lies far above the conflicts it keeps branching
+// on. So a tree that has backtracked more than PbsOptions::restart_backtracks times is abandoned
+// and the search starts again from a root planned in a shuffled order (seeded), with the cap
+// doubled each time; a tree exhausted within the budget is searched again the same way at most
+// PbsOptions::restarts times. The budget is shared by all trees; same seed and node budget, same
+// result.
 //
 // Windowed mode (RHCR, Li et al. AAAI 2021): with window w > 0 only conflicts at times <= w are
 // resolved and the low level ignores other robots after w; paths still reach the goals, and the
@@ -34,6 +42,10 @@ struct PbsOptions {
   // Searches again from a root planned in a shuffled order (seeded by `seed`) when the tree is
   // exhausted within the budget, at most this many times.
   int restarts = 0;
+  // Abandons a tree after this many backtracks and restarts from a shuffled root, the cap doubled
+  // at each restart (0: off, one tree). 8 is well above the 0-2 backtracks of a search that goes
+  // straight down (docs/PLANNERS.md, "Restarts on a stalled tree").
+  int restart_backtracks = 8;
   std::uint64_t seed = 1;
 };
 

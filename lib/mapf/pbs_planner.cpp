@@ -14,6 +14,7 @@ PbsParams read_pbs_params(ParamReader& reader) {
   reader.read("low_level", low_level, {"sipp", "astar"});
   p.low_level = low_level == "astar" ? PbsLowLevel::kAStar : PbsLowLevel::kSipp;
   reader.read("restarts", p.restarts, 0, 1000000);
+  reader.read("restart_backtracks", p.restart_backtracks, 0, 1000000000);
   reader.read("fallback_window", p.fallback_window, 0, 1000000);
   if (p.window > 0 && p.replan_every > p.window)
     reader.fail("replan_every", std::string("expected at most window (") +
@@ -35,6 +36,7 @@ nlohmann::json default_echo(const PbsParams& p) {
   j["replan_every"] = p.replan_every;
   j["low_level"] = p.low_level == PbsLowLevel::kAStar ? "astar" : "sipp";
   j["restarts"] = p.restarts;
+  j["restart_backtracks"] = p.restart_backtracks;
   j["fallback_window"] = p.fallback_window;
   return j;
 }
@@ -58,6 +60,7 @@ PbsOptions PbsPlanner::options(int window) const {
   options.window = window;
   options.low_level = params_.low_level;
   options.restarts = params_.restarts;
+  options.restart_backtracks = params_.restart_backtracks;
   return options;
 }
 
