@@ -23,8 +23,8 @@ struct PbsParams {
   int window = 0;        // w: resolve conflicts only within w ticks (0: full paths, the paper's)
   int replan_every = 5;  // h: windowed mode replans every h ticks (ignored when window = 0)
   PbsLowLevel low_level = PbsLowLevel::kSipp;  // `low_level: sipp | astar`
-  int restarts = 0;            // searches from a shuffled root after an exhausted tree (PbsOptions)
-  int restart_backtracks = 8;  // restarts a tree after this many backtracks, doubling (PbsOptions)
+  int restarts = 0;  // searches from a shuffled root after an exhausted tree (PbsOptions)
+  int restart_backtracks = PbsOptions{}.restart_backtracks;  // stalled-tree restarts (PbsOptions)
   // W: recover() plans a round that full PBS and the simulation's retries could not solve with
   // window W (0: off; ignored in windowed mode).
   int fallback_window = 10;
