@@ -24,13 +24,14 @@ struct PbsParams {
   int replan_every = 5;  // h: windowed mode replans every h ticks (ignored when window = 0)
   PbsLowLevel low_level = PbsLowLevel::kSipp;  // `low_level: sipp | astar`
   int restarts = 0;  // searches from a shuffled root after an exhausted tree (PbsOptions)
+  int restart_backtracks = PbsOptions{}.restart_backtracks;  // stalled-tree restarts (PbsOptions)
   // W: recover() plans a round that full PBS and the simulation's retries could not solve with
   // window W (0: off; ignored in windowed mode).
   int fallback_window = 10;
 };
 
 // Reads {budget: {iterations, time_limit_s}, window, replan_every, low_level, restarts,
-// fallback_window};
+// restart_backtracks, fallback_window};
 // replan_every <=
 // window when windowed (otherwise robots would execute unchecked ticks).
 PbsParams read_pbs_params(ParamReader& reader);
