@@ -64,6 +64,45 @@ TEST_CASE("ECBS: target conflicts with a robot resting on its goal", "[ecbs]") {
   }
 }
 
+TEST_CASE("ECBS: one goal on the way of two robots (target reasoning forbids it to both)",
+          "[ecbs]") {
+  // Robot 0 waits in the bay below its goal (0,2) until robots 1 and 2 have passed it (t = 1 and
+  // t = 2), then steps up at t = 3: 3 + 3 + 3 = 9. Resting on the goal early is a target conflict
+  // with both; its "finishes by t" child forbids the goal to robots 1 and 2 at once.
+  const m2m::Grid g = m2m::test::grid_from_rows({".....", "@@.@@"});
+  const std::vector<Cell> starts{g.at(1, 2), g.at(0, 1), g.at(0, 0)};
+  const std::vector<Cell> goals{g.at(0, 2), g.at(0, 4), g.at(0, 3)};
+  REQUIRE(m2m::test::optimal_soc(g, starts, goals) == 9);
+  for (const double w : {1.0, 1.2, 2.0}) {
+    const m2m::PlanResult r = solve(g, starts, goals, w);
+    require_valid(g, starts, goals, r);
+    const long long cost = m2m::sum_of_costs(r.paths);
+    CHECK(r.lower_bound <= 9);
+    CHECK(static_cast<double>(cost) <= w * static_cast<double>(r.lower_bound) + 1e-9);
+    if (w == 1.0) CHECK(cost == 9);
+  }
+}
+
+TEST_CASE("ECBS: robots queueing into a dead-end aisle with goals one behind the other", "[ecbs]") {
+  // The aisle (column 2, rows 1-3) is 1 wide and closed at the bottom; robot 0's goal is the
+  // deepest cell, robot 1's the one above it. Robot 1 starts nearer (on robot 0's way), so it
+  // must let robot 0 in first: the pattern of the restricted maps' aisles
+  // (results/planners/one_shot_ecbs_pp.md).
+  const m2m::Grid g = m2m::test::grid_from_rows({".....", "@@.@@", "@@.@@", "@@.@@"});
+  const std::vector<Cell> starts{g.at(0, 0), g.at(0, 1)}, goals{g.at(3, 2), g.at(2, 2)};
+  const long long optimum = m2m::test::optimal_soc(g, starts, goals);
+  // Robot 1 steps aside to (0,3), lets robot 0 pass and follows it in: 5 + 5.
+  REQUIRE(optimum == 10);
+  for (const double w : {1.0, 1.2}) {
+    const m2m::PlanResult r = solve(g, starts, goals, w);
+    require_valid(g, starts, goals, r);
+    const long long cost = m2m::sum_of_costs(r.paths);
+    CHECK(static_cast<double>(cost) <= w * static_cast<double>(r.lower_bound) + 1e-9);
+    CHECK(r.lower_bound <= optimum);
+    if (w == 1.0) CHECK(cost == optimum);
+  }
+}
+
 TEST_CASE("ECBS fails within its budget on an unsolvable instance", "[ecbs]") {
   // Two robots must pass each other in a corridor without a pocket.
   const m2m::Grid g = m2m::test::grid_from_rows({"...."});

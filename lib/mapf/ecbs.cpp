@@ -16,8 +16,10 @@ namespace m2m {
 
 namespace {
 
+// kFinishAfter: the agent's rest at its goal `to` begins after t; kFinishBy: it begins at or
+// before t, so no other robot may be at `to` at any time >= t (a constraint on every robot).
 struct Constraint {
-  enum class Kind { kVertex, kEdge, kFromTime, kFinishAfter, kNone };  // kNone: a bypass
+  enum class Kind { kVertex, kEdge, kFinishAfter, kFinishBy, kNone };  // kNone: a bypass
   Kind kind = Kind::kVertex;
   int agent = -1;
   Cell from = -1, to = -1;  // kEdge: from -> to; the others: `to` is the cell
@@ -32,13 +34,20 @@ struct Conflict {
   int t = 0;            // kEdge: the move is t -> t+1
 };
 
-// A constraint-tree node stores only what it changed: one robot's new path under one new
-// constraint (the root stores every path, in EcbsSearch::root_paths_).
+// A robot's path replanned in a node, with the robot's lower bound under the node's constraints.
+struct Replanned {
+  int agent = -1;
+  Path path;
+  int lb = 0;
+};
+
+// A constraint-tree node stores only what it changed: one new constraint and the paths it made
+// replan (one robot's, or for kFinishBy every robot that used the goal too late; the root
+// stores every path, in EcbsSearch::root_paths_).
 struct CtNode {
   int parent = -1;
   Constraint constraint;  // agent < 0 at the root
-  Path path;
-  int agent_lb = 0;
+  std::vector<Replanned> replanned;
   long long cost = 0, lb = 0;
   int conflicts = 0;  // conflicting robot pairs
 };
@@ -72,7 +81,7 @@ class EcbsSearch {
     if (window_ < std::numeric_limits<int>::max()) result_.valid_for = window_;
     if (!plan_root()) return finish();
     while (!open_.empty() && !tracker_.exhausted()) {
-      const int id = std::get<2>(*focal_.begin());
+      const int id = std::get<3>(*focal_.begin());
       erase_open(id);
       tracker_.spend();
       ++result_.nodes;
@@ -127,13 +136,13 @@ class EcbsSearch {
   void materialize(int id) {
     paths_.assign(static_cast<std::size_t>(n_), nullptr);
     lbs_.assign(static_cast<std::size_t>(n_), 0);
-    for (int x = id; x > 0; x = nodes_[static_cast<std::size_t>(x)].parent) {
-      const CtNode& node = nodes_[static_cast<std::size_t>(x)];
-      const auto a = static_cast<std::size_t>(node.constraint.agent);
-      if (paths_[a]) continue;
-      paths_[a] = &node.path;
-      lbs_[a] = node.agent_lb;
-    }
+    for (int x = id; x > 0; x = nodes_[static_cast<std::size_t>(x)].parent)
+      for (const Replanned& r : nodes_[static_cast<std::size_t>(x)].replanned) {
+        const auto a = static_cast<std::size_t>(r.agent);
+        if (paths_[a]) continue;
+        paths_[a] = &r.path;
+        lbs_[a] = r.lb;
+      }
     for (std::size_t i = 0; i < paths_.size(); ++i)
       if (!paths_[i]) {
         paths_[i] = &root_paths_[i];
@@ -206,7 +215,12 @@ class EcbsSearch {
     return {static_cast<int>(count), first};
   }
 
-  // The two constraints that split `c`.
+  // The two constraints that split `c`. A target conflict splits on robot a's finish time
+  // alone (target reasoning, Li et al. AIJ 2021): a finishes after t, or by t and then no robot
+  // may use its goal from t on. The two children share no solution, and the second forbids the
+  // goal to every robot at once (a "b not at g from t" child would leave a's finish time open,
+  // so the same plans were searched under both children, and each further robot crossing g
+  // split again).
   static std::pair<Constraint, Constraint> split(const Conflict& c) {
     using K = Constraint::Kind;
     switch (c.kind) {
@@ -217,7 +231,32 @@ class EcbsSearch {
       case Conflict::Kind::kTarget:
         break;
     }
-    return {{K::kFinishAfter, c.a, -1, c.u, c.t}, {K::kFromTime, c.b, -1, c.u, c.t}};
+    return {{K::kFinishAfter, c.a, -1, c.u, c.t}, {K::kFinishBy, c.a, -1, c.u, c.t}};
+  }
+
+  // The robots whose path in paths_ violates `c`, the new constraint of a child.
+  std::vector<int> violators(const Constraint& c) const {
+    if (c.kind != Constraint::Kind::kFinishBy) return {c.agent};
+    std::vector<int> out;
+    for (int j = 0; j < n_; ++j) {
+      if (j == c.agent) continue;
+      const Path& p = *paths_[static_cast<std::size_t>(j)];
+      const int end = std::min(static_cast<int>(p.size()) - 1, window_);
+      bool uses = false;
+      for (int t = c.t; t <= end && !uses; ++t) uses = p[static_cast<std::size_t>(t)] == c.to;
+      if (uses || (p.back() == c.to && end < window_)) out.push_back(j);
+    }
+    return out;
+  }
+
+  // Robot a's constraints in a child of node `id` that adds `extra`.
+  AgentConstraints constraints_of(int a, int id, const Constraint& extra) const {
+    AgentConstraints mine;
+    mine.finish_after = -1;
+    add_constraint(mine, a, extra);
+    for (int x = id; x > 0; x = nodes_[static_cast<std::size_t>(x)].parent)
+      add_constraint(mine, a, nodes_[static_cast<std::size_t>(x)].constraint);
+    return mine;
   }
 
   void expand(int id, const Conflict& conflict) {
@@ -227,38 +266,51 @@ class EcbsSearch {
     const std::vector<int> lbs = lbs_;
     std::vector<CtNode> children;
     for (const Constraint& constraint : {first, second}) {
-      const int a = constraint.agent;
-      const auto ua = static_cast<std::size_t>(a);
-      AgentConstraints mine;
-      mine.finish_after = -1;
-      add_constraint(mine, constraint);
-      for (int x = id; x > 0; x = nodes_[static_cast<std::size_t>(x)].parent)
-        if (nodes_[static_cast<std::size_t>(x)].constraint.agent == a)
-          add_constraint(mine, nodes_[static_cast<std::size_t>(x)].constraint);
-      soft_.clear();
-      for (int j = 0; j < n_; ++j)
-        if (j != a) soft_.add(j, paths[static_cast<std::size_t>(j)]);
-      ++low_level_calls_;
-      FocalPath p = low_.find_path(problem_.starts[ua], problem_.goals[ua], mine, soft_, w_,
-                                   &tracker_clock_, budget_.time_limit_s);
-      if (p.path.empty()) continue;
+      paths_ = paths;
       const CtNode& parent = nodes_[static_cast<std::size_t>(id)];
       CtNode child;
       child.parent = id;
       child.constraint = constraint;
-      child.agent_lb = std::max(p.lower_bound, lbs[ua]);  // more constraints: no lower optimum
-      child.cost = parent.cost - path_cost(*paths[ua]) + path_cost(p.path);
-      child.lb = parent.lb - lbs[ua] + child.agent_lb;
-      child.path = std::move(p.path);
-      paths_ = paths;
-      paths_[ua] = &child.path;
+      child.cost = parent.cost;
+      child.lb = parent.lb;
+      const std::vector<int> agents = violators(constraint);
+      child.replanned.reserve(agents.size());  // paths_ points into it
+      bool feasible = true;
+      for (const int a : agents) {
+        const auto ua = static_cast<std::size_t>(a);
+        soft_.clear();
+        for (int j = 0; j < n_; ++j)
+          if (j != a) soft_.add(j, paths_[static_cast<std::size_t>(j)]);
+        ++low_level_calls_;
+        FocalPath p = low_.find_path(problem_.starts[ua], problem_.goals[ua],
+                                     constraints_of(a, id, constraint), soft_, w_, &tracker_clock_,
+                                     budget_.time_limit_s);
+        if (p.path.empty()) {
+          feasible = false;
+          break;
+        }
+        const int lb = std::max(p.lower_bound, lbs[ua]);  // more constraints: no lower optimum
+        child.cost += path_cost(p.path) - path_cost(*paths[ua]);
+        child.lb += lb - lbs[ua];
+        child.replanned.push_back({a, std::move(p.path), lb});
+        paths_[ua] = &child.replanned.back().path;
+      }
+      if (!feasible) continue;
       child.conflicts = analyse().first;
-      // Bypass (Boyarski et al. 2015, as EECBS uses it): a child path within the focal bound
-      // with fewer conflicts replaces the node's path, without a split. The path also satisfies
-      // the node's own constraints, so the bypass node keeps them (kNone) and the robot's bound.
-      if (child.cost <= bound() && child.conflicts < parent.conflicts) {
+      // Bypass (Boyarski et al. 2015, as EECBS uses it): child paths within the focal bound
+      // with fewer conflicts replace the node's paths, without a split. The paths also satisfy
+      // the node's own constraints, so the bypass node keeps them (kNone) and the robots' bounds.
+      // As in EECBS, each adopted path must also cost at most w x its robot's bound: without that
+      // rule one robot took the whole node's slack (kiva / 100: SOC 9% above EECBS's; with it
+      // 1% below, docs/PLANNERS_ECBS_PP.md).
+      const bool within =
+          std::all_of(child.replanned.begin(), child.replanned.end(), [&](const Replanned& r) {
+            return static_cast<double>(path_cost(r.path)) <=
+                   w_ * static_cast<double>(lbs[static_cast<std::size_t>(r.agent)]) + 1e-9;
+          });
+      if (within && child.cost <= bound() && child.conflicts < parent.conflicts) {
         child.constraint.kind = Constraint::Kind::kNone;
-        child.agent_lb = lbs[ua];
+        for (Replanned& r : child.replanned) r.lb = lbs[static_cast<std::size_t>(r.agent)];
         child.lb = parent.lb;
         children.assign(1, std::move(child));
         break;
@@ -271,9 +323,19 @@ class EcbsSearch {
     }
   }
 
-  // In windowed mode a target constraint (not at g from t on) binds only up to the window: a
-  // robot may pass a resting robot's goal after it, as it may pass the robot itself.
-  void add_constraint(AgentConstraints& out, const Constraint& c) const {
+  // Adds what constraint `c` asks of robot `a`. In windowed mode the goal of a robot that
+  // finishes by t is forbidden to the others only up to the window: a robot may pass a resting
+  // robot's goal after it, as it may pass the robot itself.
+  void add_constraint(AgentConstraints& out, int a, const Constraint& c) const {
+    if (c.kind == Constraint::Kind::kFinishBy && c.agent != a) {
+      if (window_ == std::numeric_limits<int>::max()) {
+        out.from_time.emplace_back(c.to, c.t);
+      } else {
+        for (int t = c.t; t <= window_; ++t) out.vertex.emplace_back(c.to, t);
+      }
+      return;
+    }
+    if (c.agent != a) return;
     switch (c.kind) {
       case Constraint::Kind::kVertex:
         out.vertex.emplace_back(c.to, c.t);
@@ -281,15 +343,11 @@ class EcbsSearch {
       case Constraint::Kind::kEdge:
         out.edge.emplace_back(c.from, c.to, c.t);
         break;
-      case Constraint::Kind::kFromTime:
-        if (window_ == std::numeric_limits<int>::max()) {
-          out.from_time.emplace_back(c.to, c.t);
-        } else {
-          for (int t = c.t; t <= window_; ++t) out.vertex.emplace_back(c.to, t);
-        }
-        break;
       case Constraint::Kind::kFinishAfter:
         out.finish_after = std::max(out.finish_after, c.t);
+        break;
+      case Constraint::Kind::kFinishBy:
+        out.finish_by = std::min(out.finish_by, c.t);
         break;
       case Constraint::Kind::kNone:
         break;
@@ -303,12 +361,12 @@ class EcbsSearch {
   void insert_open(int id) {
     const CtNode& x = nodes_[static_cast<std::size_t>(id)];
     open_.emplace(x.lb, id);
-    if (x.cost <= bound()) focal_.emplace(x.conflicts, x.cost, id);
+    if (x.cost <= bound()) focal_.emplace(x.conflicts, x.lb, x.cost, id);
   }
   void erase_open(int id) {
     const CtNode& x = nodes_[static_cast<std::size_t>(id)];
     open_.erase({x.lb, id});
-    focal_.erase({x.conflicts, x.cost, id});
+    focal_.erase({x.conflicts, x.lb, x.cost, id});
   }
 
   // After min LB rises, FOCAL gains the open nodes whose cost is within the new bound.
@@ -321,7 +379,7 @@ class EcbsSearch {
     for (const auto& [lb, id] : open_) {
       if (lb > new_bound) break;  // cost >= lb
       const CtNode& x = nodes_[static_cast<std::size_t>(id)];
-      if (x.cost > old_bound && x.cost <= new_bound) focal_.emplace(x.conflicts, x.cost, id);
+      if (x.cost > old_bound && x.cost <= new_bound) focal_.emplace(x.conflicts, x.lb, x.cost, id);
     }
   }
 
@@ -338,8 +396,8 @@ class EcbsSearch {
   std::vector<int> root_lbs_;
   std::vector<const Path*> paths_;
   std::vector<int> lbs_;
-  std::set<std::pair<long long, int>> open_;         // (lb, node)
-  std::set<std::tuple<int, long long, int>> focal_;  // (conflicts, cost, node)
+  std::set<std::pair<long long, int>> open_;                    // (lb, node)
+  std::set<std::tuple<int, long long, long long, int>> focal_;  // (conflicts, lb, cost, node)
   long long min_lb_ = 0;
   std::vector<std::vector<std::int64_t>> stamp_;  // [t % 2][cell]: time stamp of the entry
   std::vector<std::vector<int>> occupant_;        // [t % 2][cell]: robot there

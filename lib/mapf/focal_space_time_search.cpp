@@ -89,7 +89,10 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
       for (const Cell c : cells) banned[static_cast<std::size_t>(c)] = kNever;
     }
   } unban{banned_from_, banned_cells};
-  if (goal_banned || banned_from_[static_cast<std::size_t>(start)] <= 0) return {};
+  const int finish_by = constraints.finish_by;
+  if (goal_banned || banned_from_[static_cast<std::size_t>(start)] <= 0 ||
+      earliest_finish > finish_by || dist_(start, goal) > finish_by)
+    return {};
   const int merged = last + 1;
   index_.reset(static_cast<std::uint64_t>(merged + 1) * cells * 2);
   const auto key = [&](Cell c, int t, bool finish) {
@@ -187,7 +190,7 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
     const int k = grid_.neighbors(cell, nb);
     for (int i = 0; i <= k; ++i) {
       const Cell c = i < k ? nb[static_cast<std::size_t>(i)] : cell;  // i == k: wait
-      if (!allowed(cell, c, t)) continue;
+      if (!allowed(cell, c, t) || nt + dist_(c, goal) > finish_by) continue;
       int nc = conflicts;
       if (!soft.empty()) {
         nc += soft.vertex_count(c, nt);

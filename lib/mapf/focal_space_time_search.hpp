@@ -10,8 +10,9 @@
 //
 // Goal holding is exact: a robot rests at its goal from its finish time on, and the finish time
 // is the time of its last arrival there (by a move, or t = 0 when it starts there). The robot may
-// finish at t only when no vertex constraint forbids the goal at t or later and t > every
-// `finish_after` of its constraints (the length constraint of a target conflict). Finishing nodes
+// finish at t only when no vertex constraint forbids the goal at t or later, t > every
+// `finish_after` and t <= `finish_by` (the two length constraints of a target conflict); a node
+// from which the goal is farther than `finish_by` allows is not generated. Finishing nodes
 // are their own search states, so a robot may still pass through its goal early.
 //
 // The search is finite without a guessed horizon: after the time T of its last constraint and of
@@ -39,6 +40,9 @@ struct AgentConstraints {
   std::vector<std::tuple<Cell, Cell, int>> edge;  // no move from -> to during t -> t+1
   std::vector<std::pair<Cell, int>> from_time;    // not at cell at any time >= t
   int finish_after = -1;                          // the rest at the goal begins after this
+  // The rest at the goal begins at or before this (target reasoning's other branch, Li et al.
+  // AIJ 2021): paths that cannot reach the goal by then are pruned.
+  int finish_by = std::numeric_limits<int>::max();
 };
 
 struct FocalPath {
