@@ -1,6 +1,9 @@
 #include "mapf/state_index.hpp"
 
+#include <sys/mman.h>
+
 #include <algorithm>
+#include <new>
 
 namespace m2m {
 
@@ -15,22 +18,37 @@ std::uint64_t mix(std::uint64_t x) {
   return x;
 }
 
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
 }  // namespace
+
+void StateIndex::Unmap::operator()(FlatEntry* p) const {
+  if (p) munmap(p, bytes);
+}
+
+std::unique_ptr<StateIndex::FlatEntry[], StateIndex::Unmap> StateIndex::map_zeroed(
+    std::size_t entries) {
+  const std::size_t bytes = (entries * sizeof(FlatEntry) + kHugePage - 1) / kHugePage * kHugePage;
+  void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) throw std::bad_alloc();
+  madvise(p, bytes, MADV_HUGEPAGE);  // a hint: 4 KB pages if the kernel declines
+  return std::unique_ptr<FlatEntry[], Unmap>(static_cast<FlatEntry*>(p), Unmap{bytes});
+}
 
 StateIndex::StateIndex() : keys_(1024, kEmptyKey), values_(1024, -1) {}
 
 void StateIndex::reset(std::uint64_t key_space) {
   constexpr std::uint64_t kMaxFlat = std::uint64_t{1} << 22;
-  flat_ = key_space <= kMaxFlat;
-  if (flat_) {
-    if (flat_stamps_.size() < key_space) {
-      const std::size_t size = std::max<std::size_t>(key_space, 2 * flat_stamps_.size());
-      flat_stamps_.assign(size, 0);
-      flat_values_.assign(size, -1);
+  use_flat_ = key_space <= kMaxFlat;
+  if (use_flat_) {
+    if (flat_size_ < key_space) {
+      const std::size_t size = std::max<std::size_t>(key_space, 2 * flat_size_);
+      flat_ = map_zeroed(size);
+      flat_size_ = size;
       stamp_ = 0;
     }
     if (++stamp_ == 0) {  // wrapped: clear once
-      std::fill(flat_stamps_.begin(), flat_stamps_.end(), 0);
+      std::fill(flat_.get(), flat_.get() + flat_size_, FlatEntry{0, 0});
       stamp_ = 1;
     }
     return;
@@ -40,13 +58,13 @@ void StateIndex::reset(std::uint64_t key_space) {
 }
 
 int* StateIndex::slot(std::uint64_t key) {
-  if (flat_) {
-    const auto k = static_cast<std::size_t>(key);
-    if (flat_stamps_[k] != stamp_) {
-      flat_stamps_[k] = stamp_;
-      flat_values_[k] = -1;
+  if (use_flat_) {
+    FlatEntry& e = flat_[static_cast<std::size_t>(key)];
+    if (e.stamp != stamp_) {
+      e.stamp = stamp_;
+      e.value = -1;
     }
-    return &flat_values_[k];
+    return &e.value;
   }
   if (used_slots_.size() * 2 >= keys_.size()) {
     // Grow and rehash.
