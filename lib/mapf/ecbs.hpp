@@ -7,20 +7,24 @@
 // node holds one path per robot and the constraints that produced them; its LB is the sum of the
 // robots' low-level lower bounds, its cost the sum of their path costs. OPEN is ordered by LB;
 // FOCAL holds the open nodes with cost <= w * min LB and is ordered by the number of conflicting
-// robot pairs, then cost. The node popped from FOCAL is checked: without conflicts it is the
-// solution; otherwise its earliest target conflict (else its earliest conflict) splits it into two
-// children, each adding one constraint to one robot, which is replanned by the low level
-// (mapf/focal_space_time_search.hpp, a focal search with the same w against the other robots'
-// paths). A child whose robot has no path is dropped.
+// robot pairs, then LB, then cost (EECBS's order). The node popped from FOCAL is checked: without
+// conflicts it is the solution; otherwise its earliest target conflict (else its earliest
+// conflict) splits it into two children, each adding one constraint, and the robots whose paths
+// break it are replanned by the low level (mapf/focal_space_time_search.hpp, a focal search with
+// the same w against the other robots' paths). A child with a robot that has no path is dropped.
+// Bypass: a child whose new paths have fewer conflicts, each within w x its robot's bound and
+// the node within the focal bound, replaces the node's paths instead of the split.
 //
 // Conflicts and their constraints (goal holding exact: a robot rests at its goal from the end of
 // its path on):
 //  - vertex, robots a and b at cell c at t: a not at c at t | b not at c at t;
 //  - edge, a moves u -> v while b moves v -> u at t -> t+1: a not u -> v at t | b not v -> u at t;
-//  - target, a rests at its goal g from t_a and b is at g at t >= t_a: a finishes after t (a
-//    length constraint) | b not at g at any time >= t. Every solution of the node lies in one
-//    child (if a finishes by t it holds g from t on), so the split loses none: with w = 1 the
-//    search is CBS and its plan is optimal.
+//  - target, a rests at its goal g from t_a and b is at g at t >= t_a (target reasoning, Li et
+//    al., "Pairwise symmetry reasoning for MAPF search", AIJ 2021): a finishes after t (a length
+//    constraint) | a finishes by t, and then no robot may be at g at any time >= t (every robot
+//    whose path uses g then is replanned). The children share no solution and every solution of
+//    the node lies in one of them, so the split loses none: with w = 1 the search is CBS and its
+//    plan is optimal.
 // It stops at the first conflict-free node from FOCAL, or fails when OPEN empties or the budget
 // ends (iterations = high-level nodes expanded; wall time, also checked inside the low level).
 // Plans are full (valid_for unbounded) unless EcbsOptions::window is set: then conflicts after
