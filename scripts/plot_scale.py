@@ -17,6 +17,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+COLOURS = {"nearest": "tab:blue", "central": "tab:green", "m2m": "tab:red", "m2m-wsku": "tab:purple",
+           "lns-pbs": "tab:orange"}
+STYLES = ["-", "--", ":", "-."]
+MARKERS = {"pibt": "o", "pbs": "s", "ecbs": "^", "pp": "v"}
+
+
 def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
@@ -36,7 +42,8 @@ def main():
             points.setdefault(key, {}).setdefault(r["agents"], []).append(
                 (r["throughput_per_min"], speed)
             )
-    fig, (ax_t, ax_s) = plt.subplots(1, 2, figsize=(12, 5))
+    sorted_maps = sorted({k[0] for k in points})
+    fig, (ax_t, ax_s) = plt.subplots(1, 2, figsize=(12, 6))
     print("map planner method agents throughput_per_min ticks_per_s")
     for (map_name, planner, method), by_agents in sorted(points.items()):
         agents = sorted(by_agents)
@@ -45,8 +52,15 @@ def main():
         for a, t, s in zip(agents, thr, spd):
             print(f"{map_name} {planner} {method} {a} {t:.2f} {s:.2f}")
         label = f"{method} + {planner}, {map_name}"
-        ax_t.plot(agents, thr, marker="o", label=label)
-        ax_s.plot(agents, spd, marker="o", label=label)
+        # Colour by method, line style by map, marker by planner: 11 lines stay tellable.
+        style = dict(
+            color=COLOURS.get(method, "grey"),
+            linestyle=STYLES[sorted_maps.index(map_name) % len(STYLES)],
+            marker=MARKERS.get(planner, "x"),
+            label=label,
+        )
+        ax_t.plot(agents, thr, **style)
+        ax_s.plot(agents, spd, **style)
     ax_t.set_xlabel("robots")
     ax_t.set_ylabel("throughput (tasks / simulated min)")
     ax_s.set_xlabel("robots")
@@ -54,8 +68,9 @@ def main():
     ax_s.set_yscale("log")
     for ax in (ax_t, ax_s):
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize="small")
-    fig.tight_layout()
+    handles, labels = ax_t.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize="small")
+    fig.tight_layout(rect=(0, 0.2, 1, 1))
     fig.savefig(out, dpi=120)
 
 
