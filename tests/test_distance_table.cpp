@@ -85,3 +85,20 @@ TEST_CASE("Two threads reading one bounded table see exact distances", "[distanc
   CHECK(bad[0] == 0);
   CHECK(bad[1] == 0);
 }
+
+TEST_CASE("A pinned row reads the same distances as the lookup, and is withheld when unpinned",
+          "[distance]") {
+  const Grid g = make_layout("restricted", 27, 50);
+  const std::vector<Cell> cells = passable_cells(g);
+  const DistanceTable table(g);
+  const DistanceTable tiny(g, 1);
+  for (const Cell to : {cells.front(), cells[cells.size() / 2], cells.back()}) {
+    const std::uint16_t* row = table.pinned_row(to);
+    REQUIRE(row != nullptr);
+    CHECK(table.pinned_row(to) == row);  // built once
+    int mismatched = 0;
+    for (const Cell from : cells) mismatched += row[table.dense_index(from)] != table(from, to);
+    CHECK(mismatched == 0);
+    CHECK(tiny.pinned_row(to) == nullptr);  // no pinned part: a cached row may be replaced
+  }
+}

@@ -198,3 +198,47 @@ TEST_CASE("the wSKU term picks clustered items and stores away from twins", "[m2
 }
 
 }  // namespace m2m
+
+namespace m2m {
+
+// The fast greedy has three ways to order and compare costs (m2m_greedy.hpp): exact integer
+// sums (w_b a short binary fraction, the paper's 1.0), distance buckets with double sums (other
+// w_b > 0), and the comparison sort (w_b = 0, or SKU terms); and two ways to read distances
+// (pinned rows, or lookups when the table pins nothing). Each must equal the literal reference.
+TEST_CASE("fast A_initial and repair equal the literal ones under every cost path", "[m2m]") {
+  Rng rng(424242);
+  const std::vector<CostWeights> weights = {
+      {0.5, 0.0, false}, {0.3, 0.0, false}, {0.0, 0.0, false}, {0.7, 0.3, true}};
+  for (int i = 0; i < 80; ++i) {
+    test::RandomInstanceShape shape;
+    if (i % 2 == 1) shape = {16, 20, 20, 30, 8, 25, 4, 4};
+    const test::RandomInstance in = test::random_instance(rng, shape);
+    // The same problem over a table that pins nothing: every row from its one-row clock cache.
+    const DistanceTable unpinned(*in.grid, 0);
+    AllocationProblem unpinned_problem = in.problem;
+    unpinned_problem.dist = &unpinned;
+    for (const CostWeights& w : weights) {
+      const CostModel model(in.problem, w);
+      const Plan literal = test::literal_initial_plan(model);
+      Plan partial = literal;
+      for (auto& s : partial.steps)
+        s.resize(
+            static_cast<std::size_t>(uniform_int(rng, 0, static_cast<std::int64_t>(s.size()))));
+      Plan repaired = partial;
+      test::literal_greedy_fill(model, repaired);
+      for (const AllocationProblem* problem :
+           std::initializer_list<const AllocationProblem*>{&in.problem, &unpinned_problem}) {
+        INFO("instance " << i << " w_b " << w.w_b << " sku " << w.use_sku << " pinned "
+                         << (problem == &in.problem));
+        const CostModel fast_model(*problem, w);
+        const GreedyContext context(fast_model);
+        REQUIRE(initial_plan(context) == literal);
+        Plan fast = partial;
+        greedy_fill(context, fast);
+        REQUIRE(fast == repaired);
+      }
+    }
+  }
+}
+
+}  // namespace m2m

@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
@@ -18,6 +20,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 struct Candidate {
   double cost;
   Cell q;
+  int d;  // d(p, q), whose w_b multiple `cost` is in exact mode
 };
 
 bool lex_less(const Candidate& a, const Candidate& b) {
@@ -32,12 +35,28 @@ std::vector<std::vector<Candidate>>& order_buffers() {
   return buffers;
 }
 
+// d(from, to) for one `to` and many `from`: one pinned row read at the cells' dense indices
+// (DistanceTable::pinned_row), or the table's lookup when the row is not pinned.
+class RowReader {
+ public:
+  RowReader(const DistanceTable& dist, Cell to) : dist_(dist), to_(to), row_(dist.pinned_row(to)) {}
+  int operator()(Cell from, std::int32_t dense_from) const {
+    return row_ ? row_[static_cast<std::size_t>(dense_from)] : dist_(from, to_);
+  }
+
+ private:
+  const DistanceTable& dist_;
+  Cell to_;
+  const std::uint16_t* row_;
+};
+
 }  // namespace
 
 struct GreedyContext::Impl {
   struct DestClass {
     const std::vector<Cell>* cells = nullptr;
-    std::vector<int> term;  // destination_term per cell of `cells`
+    std::vector<int> term;            // destination_term per cell of `cells`
+    std::vector<std::int32_t> dense;  // DistanceTable::dense_index per cell of `cells`
   };
   struct Slot {
     int dclass = 0;
@@ -60,10 +79,24 @@ struct GreedyContext::Impl {
   };
   // The k-th destination of `slot` in order, or nullptr past the end.
   const Candidate* destination(int slot, std::size_t k, const CostModel& model) const;
+  // Builds a slot's order completely by a counting sort on the distance d(q, p) (see
+  // bucket_orders).
+  void bucket_order(int slot, const CostModel& model) const;
+  // Plain M2M with w_b > 0: the service cost is w_b * d(p, q), strictly increasing in the small
+  // integer d, so (cost, q) order is (d, q) order and a counting sort over d (cells visited in
+  // increasing order) builds it in two passes instead of a comparison sort (the sort was 38% of
+  // A_initial at M = N = 150 on 27x50, callgrind). With SKU terms, or w_b = 0, the comparison
+  // sort stays.
+  bool bucket_orders = false;
+  // Exact mode, bucket_orders with w_b = an integer times a power of two, at most 36 bits wide:
+  // then every cost is w_b times an integer distance sum below 2^17, exact in double, and the
+  // greedy compares those sums as integers (true for the paper's w_b = 1).
+  bool exact = false;
   int grid_size = 0;
   std::vector<DestClass> classes;
   std::vector<Slot> slots;
   std::vector<Cell> starts;                   // distinct start cells, ascending (pidx order)
+  std::vector<std::int32_t> start_dense;      // per pidx, DistanceTable::dense_index
   std::vector<std::vector<TaskAt>> tasks_at;  // per pidx, ascending n
   std::vector<std::vector<int>> task_starts;  // per task, its pidx
   std::vector<int> allocatable;               // tasks with both sets non-empty
@@ -88,6 +121,7 @@ struct GreedyContext::Impl {
 const Candidate* GreedyContext::Impl::destination(int slot, std::size_t k,
                                                   const CostModel& model) const {
   SlotOrder& o = orders[static_cast<std::size_t>(slot)];
+  if (!o.built && bucket_orders) bucket_order(slot, model);
   if (!o.built) {
     const Slot& info = slots[static_cast<std::size_t>(slot)];
     const DestClass& dc = classes[static_cast<std::size_t>(info.dclass)];
@@ -102,7 +136,8 @@ const Candidate* GreedyContext::Impl::destination(int slot, std::size_t k,
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const Cell q = cells[i];
       if (q == info.p) continue;
-      o.order.push_back({model.service_from(model.d(q, info.p), info.start_term + dc.term[i]), q});
+      const int d = model.d(q, info.p);
+      o.order.push_back({model.service_from(d, info.start_term + dc.term[i]), q, d});
     }
     o.built = true;
   }
@@ -117,6 +152,49 @@ const Candidate* GreedyContext::Impl::destination(int slot, std::size_t k,
     o.sorted = upto;
   }
   return &o.order[k];
+}
+
+void GreedyContext::Impl::bucket_order(int slot, const CostModel& model) const {
+  SlotOrder& o = orders[static_cast<std::size_t>(slot)];
+  const Slot& info = slots[static_cast<std::size_t>(slot)];
+  const DestClass& dc = classes[static_cast<std::size_t>(info.dclass)];
+  const std::vector<Cell>& cells = *dc.cells;
+  thread_local std::vector<std::uint16_t> dist;
+  thread_local std::vector<std::uint32_t> count;
+  dist.resize(cells.size());
+  const RowReader d_to_p(*model.problem().dist, info.p);
+  // Keys: d for reachable cells, one past the largest reachable d for unreachable ones
+  // (kUnreachable, the largest distance of all), none for q = p.
+  int top = 0;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const int d = d_to_p(cells[i], dc.dense[i]);
+    dist[i] = static_cast<std::uint16_t>(d);
+    if (d != DistanceTable::kUnreachable) top = std::max(top, d);
+  }
+  const auto key = [&](std::uint16_t d) {
+    return d == DistanceTable::kUnreachable ? static_cast<std::size_t>(top) + 1 : std::size_t{d};
+  };
+  count.assign(static_cast<std::size_t>(top) + 3, 0);
+  const auto self = std::lower_bound(cells.begin(), cells.end(), info.p);
+  const std::size_t skip = self != cells.end() && *self == info.p
+                               ? static_cast<std::size_t>(self - cells.begin())
+                               : cells.size();
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    if (i != skip) ++count[key(dist[i]) + 1];
+  for (std::size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
+  auto& buffers = order_buffers();
+  if (!buffers.empty()) {
+    o.order = std::move(buffers.back());
+    buffers.pop_back();
+  }
+  o.order.resize(cells.size() - (skip < cells.size() ? 1 : 0));
+  // Stable: within one distance, cells stay in increasing order.
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    if (i != skip)
+      o.order[count[key(dist[i])]++] = {model.service_from(dist[i], info.start_term), cells[i],
+                                        dist[i]};
+  o.sorted = o.order.size();
+  o.built = true;
 }
 
 const std::uint16_t* GreedyContext::Impl::distances_from_sequence_end(
@@ -134,10 +212,18 @@ const std::uint16_t* GreedyContext::Impl::distances_from_sequence_end(
     return robots[static_cast<std::size_t>(a)].sequence_end <
            robots[static_cast<std::size_t>(b)].sequence_end;
   });
-  for (std::size_t i = 0; i < n_starts; ++i)
-    for (const int m : by_cell)
-      dist0[static_cast<std::size_t>(m) * n_starts + i] = static_cast<std::uint16_t>(
-          model.d(robots[static_cast<std::size_t>(m)].sequence_end, starts[i]));
+  const DistanceTable& table = *model.problem().dist;
+  std::vector<std::int32_t> dense(robots.size());
+  for (std::size_t m = 0; m < robots.size(); ++m)
+    dense[m] = table.dense_index(robots[m].sequence_end);
+  for (std::size_t i = 0; i < n_starts; ++i) {
+    const RowReader d_to_start(table, starts[i]);
+    for (const int m : by_cell) {
+      const auto mm = static_cast<std::size_t>(m);
+      dist0[mm * n_starts + i] =
+          static_cast<std::uint16_t>(d_to_start(robots[mm].sequence_end, dense[mm]));
+    }
+  }
   dist0_built = true;
   return dist0.data();
 }
@@ -166,6 +252,14 @@ GreedyContext::GreedyContext(const CostModel& model)
       c.starts.push_back(p);
     }
   c.tasks_at.resize(c.starts.size());
+  for (const Cell p : c.starts) c.start_dense.push_back(problem.dist->dense_index(p));
+  const CostWeights& w = model.weights();
+  c.bucket_orders = !w.use_sku && w.w_b > 0 && std::isnormal(w.w_b) &&
+                    std::isfinite(w.w_b * DistanceTable::kUnreachable) && std::isfinite(w.w_s);
+  int exponent = 0;
+  const double mantissa = std::frexp(w.w_b, &exponent);
+  c.exact = c.bucket_orders && std::ldexp(mantissa, 36) == std::floor(std::ldexp(mantissa, 36)) &&
+            std::isfinite(w.w_b * (1 << 18));
   c.task_starts.resize(n_tasks);
 
   const bool sku = model.weights().use_sku;
@@ -185,6 +279,7 @@ GreedyContext::GreedyContext(const CostModel& model)
       Impl::DestClass dc;
       dc.cells = &dests;
       dc.term.resize(dests.size(), 0);
+      for (const Cell q : dests) dc.dense.push_back(problem.dist->dense_index(q));
       if (sku)
         for (std::size_t i = 0; i < dests.size(); ++i)
           dc.term[i] = model.destination_term(static_cast<int>(n), dests[i]);
@@ -208,6 +303,13 @@ GreedyContext::~GreedyContext() = default;
 
 namespace {
 
+// Approach rows are recycled between the greedy runs of a thread (M x start cells, 6.6 MB at
+// 1,000 robots and 3,300 start cells: page faults per repair otherwise).
+std::vector<std::uint16_t>& approach_buffer() {
+  thread_local std::vector<std::uint16_t> buffer;
+  return buffer;
+}
+
 // One greedy run over a partial plan.
 class GreedyRun {
  public:
@@ -218,7 +320,8 @@ class GreedyRun {
         plan_(plan),
         used_(static_cast<std::size_t>(c_.grid_size), 0),
         done_(problem_.tasks.size(), 0),
-        robots_(problem_.robots.size()) {
+        robots_(problem_.robots.size()),
+        exact_(c_.exact) {
     plan_.steps.resize(problem_.robots.size());
     for (std::size_t m = 0; m < robots_.size(); ++m) {
       robots_[m].end = plan_end(problem_, plan_, m);
@@ -262,6 +365,7 @@ class GreedyRun {
     best_cost_.resize(static_cast<Eigen::Index>(active_.size()));
     best_task_.resize(active_.size());
     best_slot_.resize(active_.size());
+    best_distance_.resize(active_.size());
     for (std::size_t i = 0; i < active_.size(); ++i) refresh_start(static_cast<int>(i));
     compact_starts();
     // Robots still at their sequence end read d from the context; the others get a C_AS
@@ -269,9 +373,11 @@ class GreedyRun {
     dist0_ = c_.distances_from_sequence_end(model_);
     column_of_.assign(robots_.size(), -1);
     columns_used_ = 0;
+    if (exact_) approach_rows_.resize(robots_.size() * active_.size());
     for (std::size_t m = 0; m < robots_.size(); ++m) {
       if (robots_[m].count >= problem_.beta) continue;
-      if (robots_[m].end != problem_.robots[m].sequence_end) fill_column(static_cast<int>(m));
+      if (!exact_ && robots_[m].end != problem_.robots[m].sequence_end)
+        fill_column(static_cast<int>(m));
       queue(static_cast<int>(m));
     }
     std::make_heap(global_.begin(), global_.end(), after);
@@ -301,6 +407,7 @@ class GreedyRun {
     Cell end = kNoCell;
     int count = 0;
     std::uint32_t stamp = 0;
+    bool row_filled = false;  // exact mode: its approach row holds d from `end`
   };
   struct SlotState {
     std::uint32_t head = 0;  // position in the slot's destination order
@@ -336,6 +443,7 @@ class GreedyRun {
       best_cost_[static_cast<Eigen::Index>(kept)] = best_cost_[static_cast<Eigen::Index>(i)];
       best_task_[kept] = best_task_[i];
       best_slot_[kept] = best_slot_[i];
+      best_distance_[kept] = best_distance_[i];
       local_[pidx] = static_cast<int>(kept);
       ++kept;
     }
@@ -343,6 +451,7 @@ class GreedyRun {
     best_cost_.conservativeResize(static_cast<Eigen::Index>(kept));
     best_task_.resize(kept);
     best_slot_.resize(kept);
+    best_distance_.resize(kept);
     std::erase_if(active_slots_, [&](int slot) {
       return !slots_[static_cast<std::size_t>(slot)].valid ||
              local_[static_cast<std::size_t>(c_.slots[static_cast<std::size_t>(slot)].pidx)] < 0;
@@ -371,6 +480,7 @@ class GreedyRun {
     const auto ii = static_cast<std::size_t>(i);
     best_cost_[i] = kInf;
     best_task_[ii] = -1;
+    best_distance_[ii] = kNoDistance;
     const auto pidx = static_cast<std::size_t>(active_[ii]);
     if (used(c_.starts[pidx])) return;
     for (const auto& ta : c_.tasks_at[pidx]) {  // ascending n: the first strict minimum wins ties
@@ -381,6 +491,7 @@ class GreedyRun {
         best_cost_[i] = s.best.cost;
         best_task_[ii] = ta.n;
         best_slot_[ii] = ta.slot;
+        best_distance_[ii] = s.best.d;
       }
     }
   }
@@ -395,8 +506,66 @@ class GreedyRun {
     }
     std::vector<double>& col = columns_[static_cast<std::size_t>(k)];
     col.resize(active_.size());
-    for (std::size_t i = 0; i < active_.size(); ++i)
-      col[i] = model_.approach_from(model_.d(c_.starts[static_cast<std::size_t>(active_[i])], end));
+    const RowReader d_to_end(*problem_.dist, end);
+    for (std::size_t i = 0; i < active_.size(); ++i) {
+      const auto pidx = static_cast<std::size_t>(active_[i]);
+      col[i] = model_.approach_from(d_to_end(c_.starts[pidx], c_.start_dense[pidx]));
+    }
+  }
+
+  // Exact mode: robot m's row of d(end, p_i) over the run's start cells, filled on first use
+  // (from the context's distances while the robot is at its sequence end, from the distance row
+  // of its end after it moved).
+  const std::uint16_t* approach_row(int m) {
+    Robot& r = robots_[static_cast<std::size_t>(m)];
+    std::uint16_t* row = approach_rows_.data() + static_cast<std::size_t>(m) * active_.size();
+    if (r.row_filled) return row;
+    if (r.end == problem_.robots[static_cast<std::size_t>(m)].sequence_end) {
+      const std::uint16_t* d0 = dist0_ + static_cast<std::size_t>(m) * c_.starts.size();
+      for (std::size_t i = 0; i < active_.size(); ++i)
+        row[i] = d0[static_cast<std::size_t>(active_[i])];
+    } else {
+      const RowReader d_to_end(*problem_.dist, r.end);
+      for (std::size_t i = 0; i < active_.size(); ++i) {
+        const auto pidx = static_cast<std::size_t>(active_[i]);
+        row[i] = static_cast<std::uint16_t>(d_to_end(c_.starts[pidx], c_.start_dense[pidx]));
+      }
+    }
+    r.row_filled = true;
+    return row;
+  }
+
+  // Exact mode: the least (distance sum, task, i) over the start cells; false if none. The sums
+  // are minimised per block of kBlock starts by a loop the compiler vectorises; only the blocks
+  // holding the least sum are searched for its tie with the least task (the first of those).
+  bool best_start_exact(int m, std::size_t& bi) {
+    constexpr std::size_t kBlock = 16;
+    const std::uint16_t* a = approach_row(m);
+    const std::int32_t* b = best_distance_.data();
+    const std::size_t n = active_.size();
+    const auto block_least = [&](std::size_t lo, std::size_t hi) {
+      std::int32_t least = kNoDistance;
+      for (std::size_t i = lo; i < hi; ++i) least = std::min(least, a[i] + b[i]);
+      return least;
+    };
+    block_least_.resize((n + kBlock - 1) / kBlock);
+    std::int32_t least = kNoDistance;
+    for (std::size_t k = 0; k < block_least_.size(); ++k) {
+      const std::size_t lo = k * kBlock;
+      block_least_[k] = lo + kBlock <= n ? block_least(lo, lo + kBlock) : block_least(lo, n);
+      least = std::min(least, block_least_[k]);
+    }
+    if (least >= kNoDistance) return false;
+    int task = std::numeric_limits<int>::max();
+    for (std::size_t k = 0; k < block_least_.size(); ++k) {
+      if (block_least_[k] != least) continue;
+      for (std::size_t i = k * kBlock; i < std::min(n, (k + 1) * kBlock); ++i)
+        if (a[i] + b[i] == least && best_task_[i] < task) {
+          task = best_task_[i];
+          bi = i;
+        }
+    }
+    return true;
   }
 
   // Pushes robot m's best quadruple, the lexicographically least (cost, n, p) over start
@@ -409,23 +578,29 @@ class GreedyRun {
     if (n == 0) return false;
     double best = kInf;
     std::size_t bi = 0;
-    const double* best_cost = best_cost_.data();
-    auto consider = [&](std::size_t i, double total) {
-      if (total < best || (total == best && best_task_[i] < best_task_[bi])) {
-        best = total;
-        bi = i;
-      }
-    };
-    const int k = column_of_[static_cast<std::size_t>(m)];
-    if (k >= 0) {
-      const double* col = columns_[static_cast<std::size_t>(k)].data();
-      for (std::size_t i = 0; i < n; ++i) consider(i, col[i] + best_cost[i]);
+    if (exact_) {
+      if (!best_start_exact(m, bi)) return false;
+      best = model_.approach_from(approach_row(m)[bi]) + best_cost_[static_cast<Eigen::Index>(bi)];
     } else {
-      const std::uint16_t* d0 = dist0_ + static_cast<std::size_t>(m) * c_.starts.size();
-      for (std::size_t i = 0; i < n; ++i)
-        consider(i, model_.approach_from(d0[static_cast<std::size_t>(active_[i])]) + best_cost[i]);
+      const double* best_cost = best_cost_.data();
+      auto consider = [&](std::size_t i, double total) {
+        if (total < best || (total == best && best_task_[i] < best_task_[bi])) {
+          best = total;
+          bi = i;
+        }
+      };
+      const int k = column_of_[static_cast<std::size_t>(m)];
+      if (k >= 0) {
+        const double* col = columns_[static_cast<std::size_t>(k)].data();
+        for (std::size_t i = 0; i < n; ++i) consider(i, col[i] + best_cost[i]);
+      } else {
+        const std::uint16_t* d0 = dist0_ + static_cast<std::size_t>(m) * c_.starts.size();
+        for (std::size_t i = 0; i < n; ++i)
+          consider(i,
+                   model_.approach_from(d0[static_cast<std::size_t>(active_[i])]) + best_cost[i]);
+      }
+      if (best == kInf) return false;
     }
-    if (best == kInf) return false;
     const SlotState& s = slots_[static_cast<std::size_t>(best_slot_[bi])];
     global_.push_back({best, m, best_task_[bi], c_.starts[static_cast<std::size_t>(active_[bi])],
                        s.best.q, r.stamp});
@@ -469,7 +644,10 @@ class GreedyRun {
       ++r.stamp;
       return;
     }
-    fill_column(k.m);
+    if (exact_)
+      r.row_filled = false;
+    else
+      fill_column(k.m);
     requeue(k.m);
   }
 
@@ -482,6 +660,13 @@ class GreedyRun {
   std::vector<Robot> robots_;
   Eigen::ArrayXd best_cost_;  // per start cell
   std::vector<int> best_task_, best_slot_;
+  // Exact mode: the service distance of best_cost_ (kNoDistance for +inf), and per robot its
+  // approach row (approach_row); best_cost_ stays the double the heap's keys are made from.
+  static constexpr std::int32_t kNoDistance = std::int32_t{1} << 30;
+  const bool exact_;
+  std::vector<std::int32_t> best_distance_;
+  std::vector<std::int32_t> block_least_;  // best_start_exact's scratch
+  std::vector<std::uint16_t>& approach_rows_ = approach_buffer();
   const std::uint16_t* dist0_ = nullptr;      // the context's d from sequence ends
   std::vector<int> column_of_;                // per robot: its C_AS column, or -1 (use dist0_)
   std::vector<std::vector<double>> columns_;  // C_AS columns of robots that moved, per start

@@ -57,6 +57,14 @@ const std::uint16_t* DistanceTable::pin(Cell target) const {
   return published;
 }
 
+const std::uint16_t* DistanceTable::pinned_row(Cell to) const {
+  if (const std::uint16_t* r =
+          pinned_[static_cast<std::size_t>(to)].load(std::memory_order_acquire))
+    return r;
+  std::lock_guard<std::mutex> lock(mutex_);
+  return pin(to);
+}
+
 int DistanceTable::lookup_slow(Cell from, Cell to) const {
   const auto from_index = static_cast<std::size_t>(dense_[static_cast<std::size_t>(from)]);
   std::lock_guard<std::mutex> lock(mutex_);

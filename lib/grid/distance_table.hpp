@@ -40,6 +40,12 @@ class DistanceTable {
     return r ? r[static_cast<std::size_t>(dense_[static_cast<std::size_t>(from)])]
              : lookup_slow(from, to);
   }
+  // The row of `to`, built first if needed, indexed by dense_index(from): row[dense_index(from)]
+  // == (*this)(from, to). nullptr when the row is not pinned (the pinned part is full): a row of
+  // the clock cache can be replaced at any time, so read those through operator(). For callers
+  // that read one row at many cells (one acquire load instead of one per lookup).
+  const std::uint16_t* pinned_row(Cell to) const;
+  std::int32_t dense_index(Cell c) const { return dense_[static_cast<std::size_t>(c)]; }
   // Builds the rows of every endpoint (storage, station, home) now, e.g. before sharing the
   // table; stops when the pinned part of the budget is full.
   void build_endpoint_rows() const;
