@@ -110,6 +110,19 @@ struct GreedyContext::Impl {
   const std::uint16_t* distances_from_sequence_end(const CostModel& model) const;
   mutable std::vector<std::uint16_t> dist0;
   mutable bool dist0_built = false;
+  // Exact mode, instead of dist0: per start pidx, the kNearRobots robots nearest to it from
+  // their RobotView::sequence_end, by (d, m), at [pidx * near_size, (pidx + 1) * near_size),
+  // built on first use (one distance row per start, as dist0). A robot still at its sequence
+  // end approaches p from there; the nearest of them not yet full is the first eligible entry.
+  struct NearRobot {
+    std::int32_t d;
+    int m;
+  };
+  static constexpr std::size_t kNearRobots = 16;
+  const NearRobot* nearest_robots(const CostModel& model) const;
+  mutable std::vector<NearRobot> near;
+  mutable std::size_t near_size = 0;
+  mutable bool near_built = false;
 
   ~Impl() {
     auto& buffers = order_buffers();
@@ -226,6 +239,43 @@ const std::uint16_t* GreedyContext::Impl::distances_from_sequence_end(
   }
   dist0_built = true;
   return dist0.data();
+}
+
+const GreedyContext::Impl::NearRobot* GreedyContext::Impl::nearest_robots(
+    const CostModel& model) const {
+  if (near_built) return near.data();
+  const auto& robots = model.problem().robots;
+  const DistanceTable& table = *model.problem().dist;
+  near_size = std::min(kNearRobots, robots.size());
+  near.assign(starts.size() * near_size, {});
+  // Rows read at the robots' cells in increasing order (see distances_from_sequence_end).
+  std::vector<int> by_cell(robots.size());
+  for (std::size_t m = 0; m < robots.size(); ++m) by_cell[m] = static_cast<int>(m);
+  std::sort(by_cell.begin(), by_cell.end(), [&](int a, int b) {
+    return robots[static_cast<std::size_t>(a)].sequence_end <
+           robots[static_cast<std::size_t>(b)].sequence_end;
+  });
+  std::vector<std::int32_t> dense(robots.size());
+  for (std::size_t m = 0; m < robots.size(); ++m)
+    dense[m] = table.dense_index(robots[m].sequence_end);
+  const auto less = [](const NearRobot& a, const NearRobot& b) {
+    return a.d < b.d || (a.d == b.d && a.m < b.m);
+  };
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const RowReader d_to_start(table, starts[i]);
+    NearRobot* top = near.data() + i * near_size;
+    std::size_t size = 0;
+    for (const int m : by_cell) {
+      const auto mm = static_cast<std::size_t>(m);
+      const NearRobot e{d_to_start(robots[mm].sequence_end, dense[mm]), m};
+      if (size == near_size && !less(e, top[size - 1])) continue;
+      std::size_t at = size < near_size ? size++ : size - 1;
+      for (; at > 0 && less(e, top[at - 1]); --at) top[at] = top[at - 1];
+      top[at] = e;
+    }
+  }
+  near_built = true;
+  return near.data();
 }
 
 GreedyContext::GreedyContext(const CostModel& model)
@@ -368,16 +418,18 @@ class GreedyRun {
     best_distance_.resize(active_.size());
     for (std::size_t i = 0; i < active_.size(); ++i) refresh_start(static_cast<int>(i));
     compact_starts();
+    if (exact_) {
+      run_by_start();
+      return;
+    }
     // Robots still at their sequence end read d from the context; the others get a C_AS
     // column of their own, filled from the distance table.
     dist0_ = c_.distances_from_sequence_end(model_);
     column_of_.assign(robots_.size(), -1);
     columns_used_ = 0;
-    if (exact_) approach_rows_.resize(robots_.size() * active_.size());
     for (std::size_t m = 0; m < robots_.size(); ++m) {
       if (robots_[m].count >= problem_.beta) continue;
-      if (!exact_ && robots_[m].end != problem_.robots[m].sequence_end)
-        fill_column(static_cast<int>(m));
+      if (robots_[m].end != problem_.robots[m].sequence_end) fill_column(static_cast<int>(m));
       queue(static_cast<int>(m));
     }
     std::make_heap(global_.begin(), global_.end(), after);
@@ -407,7 +459,7 @@ class GreedyRun {
     Cell end = kNoCell;
     int count = 0;
     std::uint32_t stamp = 0;
-    bool row_filled = false;  // exact mode: its approach row holds d from `end`
+    int row = -1;  // exact mode: its approach row (approach_row), or -1
   };
   struct SlotState {
     std::uint32_t head = 0;  // position in the slot's destination order
@@ -513,59 +565,135 @@ class GreedyRun {
     }
   }
 
-  // Exact mode: robot m's row of d(end, p_i) over the run's start cells, filled on first use
-  // (from the context's distances while the robot is at its sequence end, from the distance row
-  // of its end after it moved).
-  const std::uint16_t* approach_row(int m) {
+  // ---- Exact mode: the greedy by start cell.
+  // Per start cell i its owner, the robot not yet full that reaches it first, least (d, m): the
+  // nearest eligible entry of the context's nearest_robots among robots still at their sequence
+  // end, or a robot that moved, through its approach row. The cheapest (robot, start) pair of
+  // start i is then (owner, i), since every robot pays the same service cost there, and the
+  // greedy's choice is the least (d_owner + service distance, owner, task, i) over the start
+  // cells: one pass. After a commit only the committing robot changes: starts it owned look for
+  // a new owner, the others compare it once. A start that loses its task or cell needs no robot
+  // work at all. The robot-major heap rescanned every start cell for each robot whose key went
+  // stale: at 1,000 robots one commit to the only free station staled ~200 keys of ~500 starts.
+
+  // Robot m's distances from its sequence end (after it moved) to the run's start cells.
+  void fill_approach_row(int m) {
     Robot& r = robots_[static_cast<std::size_t>(m)];
-    std::uint16_t* row = approach_rows_.data() + static_cast<std::size_t>(m) * active_.size();
-    if (r.row_filled) return row;
-    if (r.end == problem_.robots[static_cast<std::size_t>(m)].sequence_end) {
-      const std::uint16_t* d0 = dist0_ + static_cast<std::size_t>(m) * c_.starts.size();
-      for (std::size_t i = 0; i < active_.size(); ++i)
-        row[i] = d0[static_cast<std::size_t>(active_[i])];
-    } else {
-      const RowReader d_to_end(*problem_.dist, r.end);
-      for (std::size_t i = 0; i < active_.size(); ++i) {
-        const auto pidx = static_cast<std::size_t>(active_[i]);
-        row[i] = static_cast<std::uint16_t>(d_to_end(c_.starts[pidx], c_.start_dense[pidx]));
+    if (r.row < 0) {
+      if (free_rows_.empty()) {
+        r.row = rows_used_++;
+        approach_rows_.resize(static_cast<std::size_t>(rows_used_) * active_.size());
+      } else {
+        r.row = free_rows_.back();
+        free_rows_.pop_back();
       }
     }
-    r.row_filled = true;
-    return row;
+    std::uint16_t* row = approach_rows_.data() + static_cast<std::size_t>(r.row) * active_.size();
+    const RowReader d_to_end(*problem_.dist, r.end);
+    for (std::size_t i = 0; i < active_.size(); ++i) {
+      const auto pidx = static_cast<std::size_t>(active_[i]);
+      row[i] = static_cast<std::uint16_t>(d_to_end(c_.starts[pidx], c_.start_dense[pidx]));
+    }
+  }
+  const std::uint16_t* row_of(int m) const {
+    return approach_rows_.data() +
+           static_cast<std::size_t>(robots_[static_cast<std::size_t>(m)].row) * active_.size();
+  }
+  bool eligible(std::size_t m) const { return robots_[m].count < problem_.beta; }
+  bool at_sequence_end(std::size_t m) const {
+    return robots_[m].end == problem_.robots[m].sequence_end;
   }
 
-  // Exact mode: the least (distance sum, task, i) over the start cells; false if none. The sums
-  // are minimised per block of kBlock starts by a loop the compiler vectorises; only the blocks
-  // holding the least sum are searched for its tie with the least task (the first of those).
-  bool best_start_exact(int m, std::size_t& bi) {
-    constexpr std::size_t kBlock = 16;
-    const std::uint16_t* a = approach_row(m);
-    const std::int32_t* b = best_distance_.data();
-    const std::size_t n = active_.size();
-    const auto block_least = [&](std::size_t lo, std::size_t hi) {
-      std::int32_t least = kNoDistance;
-      for (std::size_t i = lo; i < hi; ++i) least = std::min(least, a[i] + b[i]);
-      return least;
-    };
-    block_least_.resize((n + kBlock - 1) / kBlock);
-    std::int32_t least = kNoDistance;
-    for (std::size_t k = 0; k < block_least_.size(); ++k) {
-      const std::size_t lo = k * kBlock;
-      block_least_[k] = lo + kBlock <= n ? block_least(lo, lo + kBlock) : block_least(lo, n);
-      least = std::min(least, block_least_[k]);
+  // The owner of start i from scratch.
+  void find_owner(std::size_t i) {
+    std::int32_t d = kNoDistance;
+    int owner = -1;
+    const auto pidx = static_cast<std::size_t>(active_[i]);
+    const GreedyContext::Impl::NearRobot* near = near_ + pidx * c_.near_size;
+    bool found = false;
+    for (std::size_t j = 0; j < c_.near_size && !found; ++j) {
+      const auto m = static_cast<std::size_t>(near[j].m);
+      if (eligible(m) && at_sequence_end(m)) {
+        d = near[j].d;
+        owner = near[j].m;
+        found = true;
+      }
     }
-    if (least >= kNoDistance) return false;
-    int task = std::numeric_limits<int>::max();
-    for (std::size_t k = 0; k < block_least_.size(); ++k) {
-      if (block_least_[k] != least) continue;
-      for (std::size_t i = k * kBlock; i < std::min(n, (k + 1) * kBlock); ++i)
-        if (a[i] + b[i] == least && best_task_[i] < task) {
-          task = best_task_[i];
-          bi = i;
+    if (!found && c_.near_size < robots_.size()) {
+      // Every listed robot moved or is full: the others, from the distance table.
+      for (std::size_t m = 0; m < robots_.size(); ++m) {
+        if (!eligible(m) || !at_sequence_end(m)) continue;
+        const int dm = model_.d(problem_.robots[m].sequence_end, c_.starts[pidx]);
+        if (dm < d) {
+          d = dm;
+          owner = static_cast<int>(m);
         }
+      }
     }
-    return true;
+    for (const int m : moved_) {
+      const std::int32_t dm = row_of(m)[i];
+      if (dm < d || (dm == d && m < owner)) {
+        d = dm;
+        owner = m;
+      }
+    }
+    owner_[i] = owner;
+    owner_d_[i] = d;
+  }
+
+  void run_by_start() {
+    near_ = c_.nearest_robots(model_);
+    rows_used_ = 0;
+    free_rows_.clear();
+    moved_.clear();
+    for (std::size_t m = 0; m < robots_.size(); ++m)
+      if (eligible(m) && !at_sequence_end(m)) {
+        fill_approach_row(static_cast<int>(m));
+        moved_.push_back(static_cast<int>(m));
+      }
+    const std::size_t n = active_.size();
+    owner_.resize(n);
+    owner_d_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) find_owner(i);
+    for (;;) {
+      std::int32_t least = kNoDistance;
+      for (std::size_t i = 0; i < n; ++i) least = std::min(least, owner_d_[i] + best_distance_[i]);
+      if (least >= kNoDistance) return;
+      std::size_t bi = n;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (owner_d_[i] + best_distance_[i] != least) continue;
+        if (bi == n || owner_[i] < owner_[bi] ||
+            (owner_[i] == owner_[bi] && best_task_[i] < best_task_[bi]))
+          bi = i;
+      }
+      const int m = owner_[bi];
+      mask({0.0, m, best_task_[bi], c_.starts[static_cast<std::size_t>(active_[bi])],
+            slots_[static_cast<std::size_t>(best_slot_[bi])].best.q, 0});
+      // The robot moved to q, or is full: its row, then every start's owner.
+      Robot& r = robots_[static_cast<std::size_t>(m)];
+      r.end = plan_.steps[static_cast<std::size_t>(m)].back().destination;
+      ++r.count;
+      const bool was_moved = r.row >= 0;
+      const bool in = eligible(static_cast<std::size_t>(m));
+      if (in) fill_approach_row(m);
+      if (in && !was_moved) moved_.push_back(m);
+      if (!in && was_moved) {
+        std::erase(moved_, m);
+        free_rows_.push_back(r.row);
+        r.row = -1;
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        if (owner_[i] == m) {
+          find_owner(i);
+        } else if (in) {
+          const std::int32_t dm = row_of(m)[i];
+          if (dm < owner_d_[i] || (dm == owner_d_[i] && m < owner_[i])) {
+            owner_[i] = m;
+            owner_d_[i] = dm;
+          }
+        }
+      }
+    }
   }
 
   // Pushes robot m's best quadruple, the lexicographically least (cost, n, p) over start
@@ -578,10 +706,7 @@ class GreedyRun {
     if (n == 0) return false;
     double best = kInf;
     std::size_t bi = 0;
-    if (exact_) {
-      if (!best_start_exact(m, bi)) return false;
-      best = model_.approach_from(approach_row(m)[bi]) + best_cost_[static_cast<Eigen::Index>(bi)];
-    } else {
+    {
       const double* best_cost = best_cost_.data();
       auto consider = [&](std::size_t i, double total) {
         if (total < best || (total == best && best_task_[i] < best_task_[bi])) {
@@ -612,6 +737,21 @@ class GreedyRun {
   }
 
   void commit(const Key& k) {
+    mask(k);
+    Robot& r = robots_[static_cast<std::size_t>(k.m)];
+    r.end = k.q;
+    ++r.count;
+    if (r.count >= problem_.beta) {
+      ++r.stamp;
+      return;
+    }
+    fill_column(k.m);
+    requeue(k.m);
+  }
+
+  // Appends (n, p, q) to robot m's sequence, masks n, p and q, and updates the start cells
+  // and slots they touch.
+  void mask(const Key& k) {
     plan_.steps[static_cast<std::size_t>(k.m)].push_back({k.n, k.p, k.q});
     done_[static_cast<std::size_t>(k.n)] = 1;
     used_[static_cast<std::size_t>(k.p)] = 1;
@@ -636,19 +776,6 @@ class GreedyRun {
     }
     for (const int i : dirty_)
       if (i >= 0) refresh_start(i);
-
-    Robot& r = robots_[static_cast<std::size_t>(k.m)];
-    r.end = k.q;
-    ++r.count;
-    if (r.count >= problem_.beta) {
-      ++r.stamp;
-      return;
-    }
-    if (exact_)
-      r.row_filled = false;
-    else
-      fill_column(k.m);
-    requeue(k.m);
   }
 
   const CostModel& model_;
@@ -662,10 +789,15 @@ class GreedyRun {
   std::vector<int> best_task_, best_slot_;
   // Exact mode: the service distance of best_cost_ (kNoDistance for +inf), and per robot its
   // approach row (approach_row); best_cost_ stays the double the heap's keys are made from.
-  static constexpr std::int32_t kNoDistance = std::int32_t{1} << 30;
+  static constexpr std::int32_t kNoDistance = std::int32_t{1} << 29;
   const bool exact_;
   std::vector<std::int32_t> best_distance_;
-  std::vector<std::int32_t> block_least_;  // best_start_exact's scratch
+  const GreedyContext::Impl::NearRobot* near_ = nullptr;
+  std::vector<int> owner_;             // per start: its owner robot, or -1
+  std::vector<std::int32_t> owner_d_;  // per start: the owner's distance, or kNoDistance
+  std::vector<int> moved_;             // robots not full and away from their sequence end
+  std::vector<int> free_rows_;         // approach rows of robots that became full
+  int rows_used_ = 0;
   std::vector<std::uint16_t>& approach_rows_ = approach_buffer();
   const std::uint16_t* dist0_ = nullptr;      // the context's d from sequence ends
   std::vector<int> column_of_;                // per robot: its C_AS column, or -1 (use dist0_)
