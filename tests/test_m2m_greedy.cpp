@@ -207,8 +207,8 @@ namespace m2m {
 // (pinned rows, or lookups when the table pins nothing). Each must equal the literal reference.
 TEST_CASE("fast A_initial and repair equal the literal ones under every cost path", "[m2m]") {
   Rng rng(424242);
-  const std::vector<CostWeights> weights = {
-      {0.5, 0.0, false}, {0.3, 0.0, false}, {0.0, 0.0, false}, {0.7, 0.3, true}};
+  const std::vector<CostWeights> weights = {{1.0, 0.0, false}, {0.5, 0.0, false}, {0.3, 0.0, false},
+                                            {0.0, 0.0, false}, {1.0, 0.25, true}, {0.7, 0.3, true}};
   for (int i = 0; i < 80; ++i) {
     test::RandomInstanceShape shape;
     if (i % 2 == 1) shape = {16, 20, 20, 30, 8, 25, 4, 4};
@@ -220,12 +220,17 @@ TEST_CASE("fast A_initial and repair equal the literal ones under every cost pat
     for (const CostWeights& w : weights) {
       const CostModel model(in.problem, w);
       const Plan literal = test::literal_initial_plan(model);
-      Plan partial = literal;
-      for (auto& s : partial.steps)
-        s.resize(
-            static_cast<std::size_t>(uniform_int(rng, 0, static_cast<std::int64_t>(s.size()))));
-      Plan repaired = partial;
-      test::literal_greedy_fill(model, repaired);
+      // Three repairs in a row on one context, as the LNS does (slot heads carry over).
+      std::vector<Plan> partials, repaired;
+      for (int r = 0; r < 3; ++r) {
+        Plan partial = literal;
+        for (auto& s : partial.steps)
+          s.resize(
+              static_cast<std::size_t>(uniform_int(rng, 0, static_cast<std::int64_t>(s.size()))));
+        partials.push_back(partial);
+        test::literal_greedy_fill(model, partial);
+        repaired.push_back(partial);
+      }
       for (const AllocationProblem* problem :
            std::initializer_list<const AllocationProblem*>{&in.problem, &unpinned_problem}) {
         INFO("instance " << i << " w_b " << w.w_b << " sku " << w.use_sku << " pinned "
@@ -233,9 +238,11 @@ TEST_CASE("fast A_initial and repair equal the literal ones under every cost pat
         const CostModel fast_model(*problem, w);
         const GreedyContext context(fast_model);
         REQUIRE(initial_plan(context) == literal);
-        Plan fast = partial;
-        greedy_fill(context, fast);
-        REQUIRE(fast == repaired);
+        for (std::size_t r = 0; r < partials.size(); ++r) {
+          Plan fast = partials[r];
+          greedy_fill(context, fast);
+          REQUIRE(fast == repaired[r]);
+        }
       }
     }
   }

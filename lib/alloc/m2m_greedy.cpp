@@ -64,9 +64,12 @@ struct GreedyContext::Impl {
     int pidx = 0;
     int start_term = 0;
   };
-  struct TaskAt {
-    int n;
+  // The open tasks of one slot at one start cell, ascending: the first one not done is the
+  // slot's task there (all of them pay the same service cost). `id` numbers these lists.
+  struct SlotTasks {
     int slot;
+    int id;
+    std::vector<int> tasks;
   };
   // A slot's destinations (q != p) by (service cost, q), computed on first use and sorted only as
   // far as read. Shared by A_initial and every LNS repair of one allocation call, so a repair
@@ -95,13 +98,31 @@ struct GreedyContext::Impl {
   int grid_size = 0;
   std::vector<DestClass> classes;
   std::vector<Slot> slots;
-  std::vector<Cell> starts;                   // distinct start cells, ascending (pidx order)
-  std::vector<std::int32_t> start_dense;      // per pidx, DistanceTable::dense_index
-  std::vector<std::vector<TaskAt>> tasks_at;  // per pidx, ascending n
-  std::vector<std::vector<int>> task_starts;  // per task, its pidx
-  std::vector<int> allocatable;               // tasks with both sets non-empty
+  std::vector<Cell> starts;                      // distinct start cells, ascending (pidx order)
+  std::vector<std::int32_t> start_dense;         // per pidx, DistanceTable::dense_index
+  std::vector<std::vector<SlotTasks>> slots_at;  // per pidx
+  int slot_task_lists = 0;                       // SlotTasks::id < this
+  std::vector<std::vector<int>> set_starts;      // per cell set (of start cells), its pidx
+  std::vector<int> allocatable;                  // tasks with both sets non-empty
   // Lazily filled caches: a context serves one allocation call on one thread.
   mutable std::vector<SlotOrder> orders;  // per slot
+  // Slot heads carried from run to run (the LNS repairs one plan after another): a run starts
+  // a slot's head walk at its last head instead of at 0, lowered to the position of every cell
+  // freed since. Every entry before a hint's head was used when it was set; a cell used then
+  // and not now was freed by some later run's plan (cells are only freed between runs), and
+  // freed_log holds all of those; so every entry before the lowered head is still used and the
+  // walk from there ends at the exact head. (At 1,000 robots the walks from 0 past the used
+  // stations were 39% of an m2m call, perf.)
+  struct HeadHint {
+    std::uint32_t head = 0;
+    std::uint32_t seen = 0;  // freed_log entries already applied
+  };
+  mutable std::vector<HeadHint> hints;  // per slot
+  mutable std::vector<Cell> freed_log;  // cells freed between runs, in order
+  mutable std::vector<Cell> last_used;  // the cells used at the end of the last run
+  // The position of q in the slot's order if it is before `limit`, else `limit`.
+  std::uint32_t position_before(int slot, Cell q, std::uint32_t limit,
+                                const CostModel& model) const;
   // d(sequence_end of robot m, start pidx) at [m * starts.size() + pidx], built on first use: a
   // robot whose plan is empty approaches from there in A_initial and in every repair of the LNS.
   // 16-bit distances, not costs: a repair scans them for every robot, and at 1,000 robots and
@@ -210,6 +231,26 @@ void GreedyContext::Impl::bucket_order(int slot, const CostModel& model) const {
   o.built = true;
 }
 
+std::uint32_t GreedyContext::Impl::position_before(int slot, Cell q, std::uint32_t limit,
+                                                   const CostModel& model) const {
+  const Slot& info = slots[static_cast<std::size_t>(slot)];
+  const DestClass& dc = classes[static_cast<std::size_t>(info.dclass)];
+  const std::vector<Cell>& cells = *dc.cells;
+  const auto at = std::lower_bound(cells.begin(), cells.end(), q);
+  if (q == info.p || at == cells.end() || *at != q) return limit;
+  // The same expression as the order's (bucket_order, destination): equal doubles.
+  const int d = model.d(q, info.p);
+  const Candidate key{
+      model.service_from(d,
+                         info.start_term + dc.term[static_cast<std::size_t>(at - cells.begin())]),
+      q, d};
+  // Positions before a head are in the sorted prefix.
+  const auto& order = orders[static_cast<std::size_t>(slot)].order;
+  const auto end = order.begin() + limit;
+  const auto found = std::lower_bound(order.begin(), end, key, lex_less);
+  return found != end && found->q == q ? static_cast<std::uint32_t>(found - order.begin()) : limit;
+}
+
 const std::uint16_t* GreedyContext::Impl::distances_from_sequence_end(
     const CostModel& model) const {
   if (dist0_built) return dist0.data();
@@ -301,7 +342,8 @@ GreedyContext::GreedyContext(const CostModel& model)
       pidx_of[static_cast<std::size_t>(p)] = static_cast<int>(c.starts.size());
       c.starts.push_back(p);
     }
-  c.tasks_at.resize(c.starts.size());
+  c.slots_at.resize(c.starts.size());
+  c.set_starts.resize(problem.cell_sets.size());
   for (const Cell p : c.starts) c.start_dense.push_back(problem.dist->dense_index(p));
   const CostWeights& w = model.weights();
   c.bucket_orders = !w.use_sku && w.w_b > 0 && std::isnormal(w.w_b) &&
@@ -310,7 +352,6 @@ GreedyContext::GreedyContext(const CostModel& model)
   const double mantissa = std::frexp(w.w_b, &exponent);
   c.exact = c.bucket_orders && std::ldexp(mantissa, 36) == std::floor(std::ldexp(mantissa, 36)) &&
             std::isfinite(w.w_b * (1 << 18));
-  c.task_starts.resize(n_tasks);
 
   const bool sku = model.weights().use_sku;
   std::unordered_map<std::int64_t, int> class_of, slot_of;
@@ -337,16 +378,26 @@ GreedyContext::GreedyContext(const CostModel& model)
     }
     const int dclass = it->second;
     c.allocatable.push_back(static_cast<int>(n));
+    auto& set_starts = c.set_starts[static_cast<std::size_t>(t.start_set)];
+    const bool first_of_set = set_starts.empty();
     for (const Cell p : starts) {
       const int pidx = pidx_of[static_cast<std::size_t>(p)];
       const std::int64_t skey = std::int64_t{dclass} * (c.grid_size + 1) + p;
       const auto [sit, sfresh] = slot_of.try_emplace(skey, static_cast<int>(c.slots.size()));
       if (sfresh) c.slots.push_back({dclass, p, pidx, model.start_term(static_cast<int>(n), p)});
-      c.tasks_at[static_cast<std::size_t>(pidx)].push_back({static_cast<int>(n), sit->second});
-      c.task_starts[n].push_back(pidx);
+      auto& at = c.slots_at[static_cast<std::size_t>(pidx)];
+      auto st = std::find_if(at.begin(), at.end(),
+                             [&](const Impl::SlotTasks& x) { return x.slot == sit->second; });
+      if (st == at.end()) {
+        at.push_back({sit->second, c.slot_task_lists++, {}});
+        st = at.end() - 1;
+      }
+      st->tasks.push_back(static_cast<int>(n));
+      if (first_of_set) set_starts.push_back(pidx);
     }
   }
   c.orders.resize(c.slots.size());
+  c.hints.resize(c.slots.size());
 }
 
 GreedyContext::~GreedyContext() = default;
@@ -391,27 +442,42 @@ class GreedyRun {
     if (!any) return;
     // Only the start cells and slots of open tasks take part (a repair has few open tasks).
     // Local start indices follow increasing cells, as the tie-breaking needs.
+    // Tasks of one start set share its cells (outbound tasks of one SKU): one visit per set.
     local_.assign(c_.starts.size(), -1);
-    std::vector<char> slot_on(c_.slots.size(), 0);
+    std::vector<char> slot_on(c_.slots.size(), 0), set_on(problem_.cell_sets.size(), 0);
     for (const int n : c_.allocatable) {
       if (done_[static_cast<std::size_t>(n)]) continue;
-      for (const int pidx : c_.task_starts[static_cast<std::size_t>(n)])
+      const auto set =
+          static_cast<std::size_t>(problem_.tasks[static_cast<std::size_t>(n)].start_set);
+      if (set_on[set]) continue;
+      set_on[set] = 1;
+      for (const int pidx : c_.set_starts[set])
         if (local_[static_cast<std::size_t>(pidx)] < 0) {
           local_[static_cast<std::size_t>(pidx)] = 0;
           active_.push_back(pidx);
         }
     }
     std::sort(active_.begin(), active_.end());
+    cursor_.assign(static_cast<std::size_t>(c_.slot_task_lists), 0);
     for (std::size_t i = 0; i < active_.size(); ++i) {
       local_[static_cast<std::size_t>(active_[i])] = static_cast<int>(i);
-      for (const auto& ta : c_.tasks_at[static_cast<std::size_t>(active_[i])])
-        if (!done_[static_cast<std::size_t>(ta.n)] && !slot_on[static_cast<std::size_t>(ta.slot)]) {
-          slot_on[static_cast<std::size_t>(ta.slot)] = 1;
-          active_slots_.push_back(ta.slot);
+      for (const auto& st : c_.slots_at[static_cast<std::size_t>(active_[i])])
+        if (open_task(st) >= 0 && !slot_on[static_cast<std::size_t>(st.slot)]) {
+          slot_on[static_cast<std::size_t>(st.slot)] = 1;
+          active_slots_.push_back(st.slot);
         }
     }
     slots_.resize(c_.slots.size());
-    for (const int k : active_slots_) refresh_slot(k);
+    for (const Cell u : c_.last_used)
+      if (!used(u)) c_.freed_log.push_back(u);
+    for (const int k : active_slots_) {
+      const GreedyContext::Impl::HeadHint& hint = c_.hints[static_cast<std::size_t>(k)];
+      std::uint32_t head = hint.head;
+      for (std::size_t j = hint.seen; j < c_.freed_log.size() && head > 0; ++j)
+        head = c_.position_before(k, c_.freed_log[j], head, model_);
+      slots_[static_cast<std::size_t>(k)].head = head;
+      refresh_slot(k);
+    }
     best_cost_.resize(static_cast<Eigen::Index>(active_.size()));
     best_task_.resize(active_.size());
     best_slot_.resize(active_.size());
@@ -420,6 +486,7 @@ class GreedyRun {
     compact_starts();
     if (exact_) {
       run_by_start();
+      remember_heads();
       return;
     }
     // Robots still at their sequence end read d from the context; the others get a C_AS
@@ -446,6 +513,7 @@ class GreedyRun {
       }
       commit(k);
     }
+    remember_heads();
   }
 
  private:
@@ -483,7 +551,7 @@ class GreedyRun {
   // scan skips them. (A repair keeps every unallocated task open; on warehouse-20-40-10-2-1
   // most are outbound tasks without a free station, thousands of start cells.) Order is kept,
   // so local indices still follow increasing cells.
-  void compact_starts() {
+  __attribute__((noinline)) void compact_starts() {
     std::size_t kept = 0;
     for (std::size_t i = 0; i < active_.size(); ++i) {
       const auto pidx = static_cast<std::size_t>(active_[i]);
@@ -510,8 +578,21 @@ class GreedyRun {
     });
   }
 
+  // The run's last heads and used cells, for the next run (GreedyContext::Impl::HeadHint).
+  void remember_heads() {
+    const auto seen = static_cast<std::uint32_t>(c_.freed_log.size());
+    for (const int k : active_slots_)
+      c_.hints[static_cast<std::size_t>(k)] = {slots_[static_cast<std::size_t>(k)].head, seen};
+    c_.last_used.clear();
+    for (const auto& steps : plan_.steps)
+      for (const Step& st : steps) {
+        c_.last_used.push_back(st.start);
+        c_.last_used.push_back(st.destination);
+      }
+  }
+
   // Moves a slot's head to its cheapest unused destination by (service cost, q).
-  void refresh_slot(int slot) {
+  __attribute__((noinline)) void refresh_slot(int slot) {
     SlotState& s = slots_[static_cast<std::size_t>(slot)];
     for (;; ++s.head) {
       const Candidate* c = c_.destination(slot, s.head, model_);
@@ -528,24 +609,34 @@ class GreedyRun {
   }
 
   // Start cell i: the least (service cost, task) over the open tasks that may start there.
-  void refresh_start(int i) {
+  __attribute__((noinline)) void refresh_start(int i) {
     const auto ii = static_cast<std::size_t>(i);
     best_cost_[i] = kInf;
     best_task_[ii] = -1;
     best_distance_[ii] = kNoDistance;
     const auto pidx = static_cast<std::size_t>(active_[ii]);
     if (used(c_.starts[pidx])) return;
-    for (const auto& ta : c_.tasks_at[pidx]) {  // ascending n: the first strict minimum wins ties
-      if (done_[static_cast<std::size_t>(ta.n)]) continue;
-      const SlotState& s = slots_[static_cast<std::size_t>(ta.slot)];
+    for (const auto& st : c_.slots_at[pidx]) {
+      const SlotState& s = slots_[static_cast<std::size_t>(st.slot)];
       if (!s.valid) continue;
-      if (s.best.cost < best_cost_[i]) {
+      const int n = open_task(st);
+      if (n < 0) continue;
+      if (s.best.cost < best_cost_[i] || (s.best.cost == best_cost_[i] && n < best_task_[ii])) {
         best_cost_[i] = s.best.cost;
-        best_task_[ii] = ta.n;
-        best_slot_[ii] = ta.slot;
+        best_task_[ii] = n;
+        best_slot_[ii] = st.slot;
         best_distance_[ii] = s.best.d;
       }
     }
+  }
+
+  // The first task of `st` not done, or -1. Tasks are only ever done during a run, so the
+  // list's cursor only moves forward.
+  int open_task(const GreedyContext::Impl::SlotTasks& st) {
+    int& k = cursor_[static_cast<std::size_t>(st.id)];
+    const auto size = static_cast<int>(st.tasks.size());
+    while (k < size && done_[static_cast<std::size_t>(st.tasks[static_cast<std::size_t>(k)])]) ++k;
+    return k < size ? st.tasks[static_cast<std::size_t>(k)] : -1;
   }
 
   // C_AS[:, m] from robot m's sequence end (which is not its RobotView::sequence_end).
@@ -758,7 +849,8 @@ class GreedyRun {
     used_[static_cast<std::size_t>(k.q)] = 1;
     // Only start cells that lost a task, a cell, or a slot destination change their best.
     dirty_.clear();
-    for (const int pidx : c_.task_starts[static_cast<std::size_t>(k.n)])
+    for (const int pidx : c_.set_starts[static_cast<std::size_t>(
+             problem_.tasks[static_cast<std::size_t>(k.n)].start_set)])
       dirty_.push_back(local_[static_cast<std::size_t>(pidx)]);
     for (const int slot : active_slots_) {
       SlotState& st = slots_[static_cast<std::size_t>(slot)];
@@ -804,6 +896,7 @@ class GreedyRun {
   std::vector<std::vector<double>> columns_;  // C_AS columns of robots that moved, per start
   int columns_used_ = 0;
   std::vector<int> dirty_;
+  std::vector<int> cursor_;        // per SlotTasks list: its first task that may be open
   std::vector<int> local_;         // start index -> local index among active_, or -1
   std::vector<int> active_;        // start indices of open tasks, ascending
   std::vector<int> active_slots_;  // slots of open tasks
