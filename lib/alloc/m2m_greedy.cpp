@@ -106,23 +106,6 @@ struct GreedyContext::Impl {
   std::vector<int> allocatable;                  // tasks with both sets non-empty
   // Lazily filled caches: a context serves one allocation call on one thread.
   mutable std::vector<SlotOrder> orders;  // per slot
-  // Slot heads carried from run to run (the LNS repairs one plan after another): a run starts
-  // a slot's head walk at its last head instead of at 0, lowered to the position of every cell
-  // freed since. Every entry before a hint's head was used when it was set; a cell used then
-  // and not now was freed by some later run's plan (cells are only freed between runs), and
-  // freed_log holds all of those; so every entry before the lowered head is still used and the
-  // walk from there ends at the exact head. (At 1,000 robots the walks from 0 past the used
-  // stations were 39% of an m2m call, perf.)
-  struct HeadHint {
-    std::uint32_t head = 0;
-    std::uint32_t seen = 0;  // freed_log entries already applied
-  };
-  mutable std::vector<HeadHint> hints;  // per slot
-  mutable std::vector<Cell> freed_log;  // cells freed between runs, in order
-  mutable std::vector<Cell> last_used;  // the cells used at the end of the last run
-  // The position of q in the slot's order if it is before `limit`, else `limit`.
-  std::uint32_t position_before(int slot, Cell q, std::uint32_t limit,
-                                const CostModel& model) const;
   // d(sequence_end of robot m, start pidx) at [m * starts.size() + pidx], built on first use: a
   // robot whose plan is empty approaches from there in A_initial and in every repair of the LNS.
   // 16-bit distances, not costs: a repair scans them for every robot, and at 1,000 robots and
@@ -229,26 +212,6 @@ void GreedyContext::Impl::bucket_order(int slot, const CostModel& model) const {
                                         dist[i]};
   o.sorted = o.order.size();
   o.built = true;
-}
-
-std::uint32_t GreedyContext::Impl::position_before(int slot, Cell q, std::uint32_t limit,
-                                                   const CostModel& model) const {
-  const Slot& info = slots[static_cast<std::size_t>(slot)];
-  const DestClass& dc = classes[static_cast<std::size_t>(info.dclass)];
-  const std::vector<Cell>& cells = *dc.cells;
-  const auto at = std::lower_bound(cells.begin(), cells.end(), q);
-  if (q == info.p || at == cells.end() || *at != q) return limit;
-  // The same expression as the order's (bucket_order, destination): equal doubles.
-  const int d = model.d(q, info.p);
-  const Candidate key{
-      model.service_from(d,
-                         info.start_term + dc.term[static_cast<std::size_t>(at - cells.begin())]),
-      q, d};
-  // Positions before a head are in the sorted prefix.
-  const auto& order = orders[static_cast<std::size_t>(slot)].order;
-  const auto end = order.begin() + limit;
-  const auto found = std::lower_bound(order.begin(), end, key, lex_less);
-  return found != end && found->q == q ? static_cast<std::uint32_t>(found - order.begin()) : limit;
 }
 
 const std::uint16_t* GreedyContext::Impl::distances_from_sequence_end(
@@ -397,7 +360,6 @@ GreedyContext::GreedyContext(const CostModel& model)
     }
   }
   c.orders.resize(c.slots.size());
-  c.hints.resize(c.slots.size());
 }
 
 GreedyContext::~GreedyContext() = default;
@@ -468,16 +430,7 @@ class GreedyRun {
         }
     }
     slots_.resize(c_.slots.size());
-    for (const Cell u : c_.last_used)
-      if (!used(u)) c_.freed_log.push_back(u);
-    for (const int k : active_slots_) {
-      const GreedyContext::Impl::HeadHint& hint = c_.hints[static_cast<std::size_t>(k)];
-      std::uint32_t head = hint.head;
-      for (std::size_t j = hint.seen; j < c_.freed_log.size() && head > 0; ++j)
-        head = c_.position_before(k, c_.freed_log[j], head, model_);
-      slots_[static_cast<std::size_t>(k)].head = head;
-      refresh_slot(k);
-    }
+    for (const int k : active_slots_) refresh_slot(k);
     best_cost_.resize(static_cast<Eigen::Index>(active_.size()));
     best_task_.resize(active_.size());
     best_slot_.resize(active_.size());
@@ -486,7 +439,6 @@ class GreedyRun {
     compact_starts();
     if (exact_) {
       run_by_start();
-      remember_heads();
       return;
     }
     // Robots still at their sequence end read d from the context; the others get a C_AS
@@ -513,7 +465,6 @@ class GreedyRun {
       }
       commit(k);
     }
-    remember_heads();
   }
 
  private:
@@ -551,7 +502,7 @@ class GreedyRun {
   // scan skips them. (A repair keeps every unallocated task open; on warehouse-20-40-10-2-1
   // most are outbound tasks without a free station, thousands of start cells.) Order is kept,
   // so local indices still follow increasing cells.
-  __attribute__((noinline)) void compact_starts() {
+  void compact_starts() {
     std::size_t kept = 0;
     for (std::size_t i = 0; i < active_.size(); ++i) {
       const auto pidx = static_cast<std::size_t>(active_[i]);
@@ -578,21 +529,8 @@ class GreedyRun {
     });
   }
 
-  // The run's last heads and used cells, for the next run (GreedyContext::Impl::HeadHint).
-  void remember_heads() {
-    const auto seen = static_cast<std::uint32_t>(c_.freed_log.size());
-    for (const int k : active_slots_)
-      c_.hints[static_cast<std::size_t>(k)] = {slots_[static_cast<std::size_t>(k)].head, seen};
-    c_.last_used.clear();
-    for (const auto& steps : plan_.steps)
-      for (const Step& st : steps) {
-        c_.last_used.push_back(st.start);
-        c_.last_used.push_back(st.destination);
-      }
-  }
-
   // Moves a slot's head to its cheapest unused destination by (service cost, q).
-  __attribute__((noinline)) void refresh_slot(int slot) {
+  void refresh_slot(int slot) {
     SlotState& s = slots_[static_cast<std::size_t>(slot)];
     for (;; ++s.head) {
       const Candidate* c = c_.destination(slot, s.head, model_);
@@ -609,7 +547,7 @@ class GreedyRun {
   }
 
   // Start cell i: the least (service cost, task) over the open tasks that may start there.
-  __attribute__((noinline)) void refresh_start(int i) {
+  void refresh_start(int i) {
     const auto ii = static_cast<std::size_t>(i);
     best_cost_[i] = kInf;
     best_task_[ii] = -1;

@@ -11,21 +11,29 @@
 //
 // The 4-D tensor is never built. What is kept (and only what a commit changes is updated):
 //  - per slot (destination class, start p) its destinations by (service cost, q), computed once
-//    per allocation call and sorted lazily as far as read; a greedy run keeps a head per slot at
-//    the cheapest unused one. The service cost C_SD[p, q] + terms does not depend on the robot,
-//    so a slot is shared by all robots and all tasks of the class (class = destination set, plus
-//    type and SKU for wSKU), and by every repair of the LNS;
-//  - per start cell p its best (service cost, task) over the open tasks that may start at p
+//    per allocation call: for plain M2M with w_b > 0 by a counting sort on the distance d(p, q)
+//    (cost = w_b * d, strictly increasing in d), otherwise sorted lazily as far as read. A greedy
+//    run keeps a head per slot at the cheapest unused one. The service cost C_SD[p, q] + terms
+//    does not depend on the robot, so a slot is shared by all robots and all tasks of the class
+//    (class = destination set, plus type and SKU for wSKU), and by every repair of the LNS;
+//  - per start cell p its best (service cost, task) over the open tasks that may start there
 //    (+inf once p is used): the robot-independent half of every quadruple through p;
-//  - C_AS: for a robot still at its RobotView::sequence_end, from 16-bit distances computed once
-//    per allocation call (one distance row per start cell) and shared by every repair; for a
-//    robot whose sequence end moved, a column of its own, recomputed when it moves again. A
-//    robot's best quadruple is then one pass over the start cells, min over p of C_AS[p, m] +
-//    best[p] (lexicographic on (cost, task, p));
-//  - start cells without any (task, destination) leave a run's scans: they never get one back;
-//  - a global heap of robots keyed by their best; a key whose task, p or q got used is a lower
+//  - start cells without any (task, destination) leave a run's scans: they never get one back.
+// The robot half, two ways:
+//  - exact mode (plain M2M, w_b a binary fraction of <= 36 bits, e.g. the paper's 1.0: every cost
+//    is w_b times an integer distance sum, exact in double, compared as integers): per start p
+//    its owner, the robot not yet full with the least (d(end, p), m), from a per-start list of
+//    the 16 robots nearest from their sequence ends (built once per allocation call) or a moved
+//    robot's row of distances. The greedy's choice is the least (d_owner + service distance,
+//    owner, task, p) over the start cells, one pass; a commit changes one robot only, so the
+//    starts it owned look for a new owner and the others compare it once;
+//  - otherwise: C_AS per robot (16-bit distances from the sequence ends, computed once per
+//    allocation call, or a column of its own after it moved), a robot's best is one pass over
+//    the start cells, min over p of C_AS[p, m] + best[p] (lexicographic on (cost, task, p)), and
+//    a global heap of robots keyed by their best; a key whose task, p or q got used is a lower
 //    bound (values only grow as cells are masked), so it is recomputed when it reaches the top
 //    (lazy invalidation) and the first valid top is the exact global minimum.
+// Both give the literal greedy's commits in its order (tests/m2m_reference.hpp is the oracle).
 #include <memory>
 #include <vector>
 
@@ -36,6 +44,7 @@ namespace m2m {
 
 // The robot-independent part of the greedy, built once per allocation call and reused by every
 // repair of the LNS: destination classes, their SKU terms, and the start slots of every task.
+// One thread at a time: its caches (orders, distances) fill in as runs read them.
 class GreedyContext {
  public:
   explicit GreedyContext(const CostModel& model);
