@@ -212,6 +212,8 @@ TEST_CASE("fast A_initial and repair equal the literal ones under every cost pat
   for (int i = 0; i < 80; ++i) {
     test::RandomInstanceShape shape;
     if (i % 2 == 1) shape = {16, 20, 20, 30, 8, 25, 4, 4};
+    // More robots than the context's per-start list of nearest ones (16), few per task.
+    if (i % 4 == 3) shape = {20, 24, 60, 100, 12, 40, 2, 4};
     const test::RandomInstance in = test::random_instance(rng, shape);
     // The same problem over a table that pins nothing: every row from its one-row clock cache.
     const DistanceTable unpinned(*in.grid, 0);

@@ -116,17 +116,21 @@ struct GreedyContext::Impl {
   mutable bool dist0_built = false;
   // Exact mode, instead of dist0: per start pidx, the kNearRobots robots nearest to it from
   // their RobotView::sequence_end, by (d, m), at [pidx * near_size, (pidx + 1) * near_size),
-  // built on first use (one distance row per start, as dist0). A robot still at its sequence
-  // end approaches p from there; the nearest of them not yet full is the first eligible entry.
+  // built when a run first needs that start (one distance row per start, as dist0; only the
+  // starts that stay in some run's scans: at tick 0 of warehouse-20-40-10-2-1, 242 of 7,000+).
+  // A robot still at its sequence end approaches p from there; the nearest of them not yet full
+  // is the first eligible entry.
   struct NearRobot {
     std::int32_t d;
     int m;
   };
   static constexpr std::size_t kNearRobots = 16;
-  const NearRobot* nearest_robots(const CostModel& model) const;
+  const NearRobot* nearest_robots(std::size_t pidx, const CostModel& model) const;
   mutable std::vector<NearRobot> near;
-  mutable std::size_t near_size = 0;
-  mutable bool near_built = false;
+  mutable std::vector<char> near_built;            // per pidx
+  mutable std::vector<int> robots_by_cell;         // robots by sequence end, for row-order reads
+  mutable std::vector<std::int32_t> robots_dense;  // DistanceTable::dense_index of those ends
+  std::size_t near_size = 0;
 
   ~Impl() {
     auto& buffers = order_buffers();
@@ -246,40 +250,38 @@ const std::uint16_t* GreedyContext::Impl::distances_from_sequence_end(
 }
 
 const GreedyContext::Impl::NearRobot* GreedyContext::Impl::nearest_robots(
-    const CostModel& model) const {
-  if (near_built) return near.data();
+    std::size_t pidx, const CostModel& model) const {
+  NearRobot* top = near.data() + pidx * near_size;
+  if (near_built[pidx]) return top;
   const auto& robots = model.problem().robots;
   const DistanceTable& table = *model.problem().dist;
-  near_size = std::min(kNearRobots, robots.size());
-  near.assign(starts.size() * near_size, {});
-  // Rows read at the robots' cells in increasing order (see distances_from_sequence_end).
-  std::vector<int> by_cell(robots.size());
-  for (std::size_t m = 0; m < robots.size(); ++m) by_cell[m] = static_cast<int>(m);
-  std::sort(by_cell.begin(), by_cell.end(), [&](int a, int b) {
-    return robots[static_cast<std::size_t>(a)].sequence_end <
-           robots[static_cast<std::size_t>(b)].sequence_end;
-  });
-  std::vector<std::int32_t> dense(robots.size());
-  for (std::size_t m = 0; m < robots.size(); ++m)
-    dense[m] = table.dense_index(robots[m].sequence_end);
+  if (robots_by_cell.empty()) {
+    // Rows read at the robots' cells in increasing order (see distances_from_sequence_end).
+    robots_by_cell.resize(robots.size());
+    for (std::size_t m = 0; m < robots.size(); ++m) robots_by_cell[m] = static_cast<int>(m);
+    std::sort(robots_by_cell.begin(), robots_by_cell.end(), [&](int a, int b) {
+      return robots[static_cast<std::size_t>(a)].sequence_end <
+             robots[static_cast<std::size_t>(b)].sequence_end;
+    });
+    robots_dense.resize(robots.size());
+    for (std::size_t m = 0; m < robots.size(); ++m)
+      robots_dense[m] = table.dense_index(robots[m].sequence_end);
+  }
   const auto less = [](const NearRobot& a, const NearRobot& b) {
     return a.d < b.d || (a.d == b.d && a.m < b.m);
   };
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    const RowReader d_to_start(table, starts[i]);
-    NearRobot* top = near.data() + i * near_size;
-    std::size_t size = 0;
-    for (const int m : by_cell) {
-      const auto mm = static_cast<std::size_t>(m);
-      const NearRobot e{d_to_start(robots[mm].sequence_end, dense[mm]), m};
-      if (size == near_size && !less(e, top[size - 1])) continue;
-      std::size_t at = size < near_size ? size++ : size - 1;
-      for (; at > 0 && less(e, top[at - 1]); --at) top[at] = top[at - 1];
-      top[at] = e;
-    }
+  const RowReader d_to_start(table, starts[pidx]);
+  std::size_t size = 0;
+  for (const int m : robots_by_cell) {
+    const auto mm = static_cast<std::size_t>(m);
+    const NearRobot e{d_to_start(robots[mm].sequence_end, robots_dense[mm]), m};
+    if (size == near_size && !less(e, top[size - 1])) continue;
+    std::size_t at = size < near_size ? size++ : size - 1;
+    for (; at > 0 && less(e, top[at - 1]); --at) top[at] = top[at - 1];
+    top[at] = e;
   }
-  near_built = true;
-  return near.data();
+  near_built[pidx] = 1;
+  return top;
 }
 
 GreedyContext::GreedyContext(const CostModel& model)
@@ -360,6 +362,11 @@ GreedyContext::GreedyContext(const CostModel& model)
     }
   }
   c.orders.resize(c.slots.size());
+  if (c.exact) {
+    c.near_size = std::min(Impl::kNearRobots, problem.robots.size());
+    c.near.resize(c.starts.size() * c.near_size);
+    c.near_built.assign(c.starts.size(), 0);
+  }
 }
 
 GreedyContext::~GreedyContext() = default;
@@ -638,8 +645,10 @@ class GreedyRun {
     std::int32_t d = kNoDistance;
     int owner = -1;
     const auto pidx = static_cast<std::size_t>(active_[i]);
-    const GreedyContext::Impl::NearRobot* near = near_ + pidx * c_.near_size;
-    bool found = false;
+    // No robot left at its sequence end (typical of LNS repairs with few robots): only the
+    // moved ones can own a start.
+    bool found = idle_ == 0;
+    const GreedyContext::Impl::NearRobot* near = found ? nullptr : c_.nearest_robots(pidx, model_);
     for (std::size_t j = 0; j < c_.near_size && !found; ++j) {
       const auto m = static_cast<std::size_t>(near[j].m);
       if (eligible(m) && at_sequence_end(m)) {
@@ -671,15 +680,19 @@ class GreedyRun {
   }
 
   void run_by_start() {
-    near_ = c_.nearest_robots(model_);
     rows_used_ = 0;
     free_rows_.clear();
     moved_.clear();
-    for (std::size_t m = 0; m < robots_.size(); ++m)
-      if (eligible(m) && !at_sequence_end(m)) {
+    idle_ = 0;
+    for (std::size_t m = 0; m < robots_.size(); ++m) {
+      if (!eligible(m)) continue;
+      if (at_sequence_end(m)) {
+        ++idle_;
+      } else {
         fill_approach_row(static_cast<int>(m));
         moved_.push_back(static_cast<int>(m));
       }
+    }
     const std::size_t n = active_.size();
     owner_.resize(n);
     owner_d_.resize(n);
@@ -700,8 +713,11 @@ class GreedyRun {
             slots_[static_cast<std::size_t>(best_slot_[bi])].best.q, 0});
       // The robot moved to q, or is full: its row, then every start's owner.
       Robot& r = robots_[static_cast<std::size_t>(m)];
-      r.end = plan_.steps[static_cast<std::size_t>(m)].back().destination;
+      const auto mm = static_cast<std::size_t>(m);
+      idle_ -= eligible(mm) && at_sequence_end(mm);
+      r.end = plan_.steps[mm].back().destination;
       ++r.count;
+      idle_ += eligible(mm) && at_sequence_end(mm);
       const bool was_moved = r.row >= 0;
       const bool in = eligible(static_cast<std::size_t>(m));
       if (in) fill_approach_row(m);
@@ -822,12 +838,12 @@ class GreedyRun {
   static constexpr std::int32_t kNoDistance = std::int32_t{1} << 29;
   const bool exact_;
   std::vector<std::int32_t> best_distance_;
-  const GreedyContext::Impl::NearRobot* near_ = nullptr;
   std::vector<int> owner_;             // per start: its owner robot, or -1
   std::vector<std::int32_t> owner_d_;  // per start: the owner's distance, or kNoDistance
   std::vector<int> moved_;             // robots not full and away from their sequence end
   std::vector<int> free_rows_;         // approach rows of robots that became full
   int rows_used_ = 0;
+  int idle_ = 0;  // robots not full and still at their sequence end
   std::vector<std::uint16_t>& approach_rows_ = approach_buffer();
   const std::uint16_t* dist0_ = nullptr;      // the context's d from sequence ends
   std::vector<int> column_of_;                // per robot: its C_AS column, or -1 (use dist0_)

@@ -23,7 +23,7 @@
 //  - exact mode (plain M2M, w_b a binary fraction of <= 36 bits, e.g. the paper's 1.0: every cost
 //    is w_b times an integer distance sum, exact in double, compared as integers): per start p
 //    its owner, the robot not yet full with the least (d(end, p), m), from a per-start list of
-//    the 16 robots nearest from their sequence ends (built once per allocation call) or a moved
+//    the 16 robots nearest from their sequence ends (built per start on first use) or a moved
 //    robot's row of distances. The greedy's choice is the least (d_owner + service distance,
 //    owner, task, p) over the start cells, one pass; a commit changes one robot only, so the
 //    starts it owned look for a new owner and the others compare it once;
