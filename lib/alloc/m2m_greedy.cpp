@@ -751,26 +751,23 @@ class GreedyRun {
     if (n == 0) return false;
     double best = kInf;
     std::size_t bi = 0;
-    {
-      const double* best_cost = best_cost_.data();
-      auto consider = [&](std::size_t i, double total) {
-        if (total < best || (total == best && best_task_[i] < best_task_[bi])) {
-          best = total;
-          bi = i;
-        }
-      };
-      const int k = column_of_[static_cast<std::size_t>(m)];
-      if (k >= 0) {
-        const double* col = columns_[static_cast<std::size_t>(k)].data();
-        for (std::size_t i = 0; i < n; ++i) consider(i, col[i] + best_cost[i]);
-      } else {
-        const std::uint16_t* d0 = dist0_ + static_cast<std::size_t>(m) * c_.starts.size();
-        for (std::size_t i = 0; i < n; ++i)
-          consider(i,
-                   model_.approach_from(d0[static_cast<std::size_t>(active_[i])]) + best_cost[i]);
+    const double* best_cost = best_cost_.data();
+    auto consider = [&](std::size_t i, double total) {
+      if (total < best || (total == best && best_task_[i] < best_task_[bi])) {
+        best = total;
+        bi = i;
       }
-      if (best == kInf) return false;
+    };
+    const int k = column_of_[static_cast<std::size_t>(m)];
+    if (k >= 0) {
+      const double* col = columns_[static_cast<std::size_t>(k)].data();
+      for (std::size_t i = 0; i < n; ++i) consider(i, col[i] + best_cost[i]);
+    } else {
+      const std::uint16_t* d0 = dist0_ + static_cast<std::size_t>(m) * c_.starts.size();
+      for (std::size_t i = 0; i < n; ++i)
+        consider(i, model_.approach_from(d0[static_cast<std::size_t>(active_[i])]) + best_cost[i]);
     }
+    if (best == kInf) return false;
     const SlotState& s = slots_[static_cast<std::size_t>(best_slot_[bi])];
     global_.push_back({best, m, best_task_[bi], c_.starts[static_cast<std::size_t>(active_[bi])],
                        s.best.q, r.stamp});
