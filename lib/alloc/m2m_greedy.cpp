@@ -106,8 +106,9 @@ struct GreedyContext::Impl {
   std::vector<int> allocatable;                  // tasks with both sets non-empty
   // Lazily filled caches: a context serves one allocation call on one thread.
   mutable std::vector<SlotOrder> orders;  // per slot
-  // d(sequence_end of robot m, start pidx) at [m * starts.size() + pidx], built on first use: a
-  // robot whose plan is empty approaches from there in A_initial and in every repair of the LNS.
+  // Outside exact mode: d(sequence_end of robot m, start pidx) at [m * starts.size() + pidx],
+  // built on first use: a robot whose plan is empty approaches from there in A_initial and in
+  // every repair of the LNS.
   // 16-bit distances, not costs: a repair scans them for every robot, and at 1,000 robots and
   // 3,300 start cells doubles were 26 MB read per repair (memory-bound); the cost is formed from
   // the distance by the same expression as everywhere else.
@@ -373,8 +374,8 @@ GreedyContext::~GreedyContext() = default;
 
 namespace {
 
-// Approach rows are recycled between the greedy runs of a thread (M x start cells, 6.6 MB at
-// 1,000 robots and 3,300 start cells: page faults per repair otherwise).
+// Exact mode's approach rows (moved robots x start cells) are recycled between the greedy runs
+// of a thread: a fresh buffer per repair was page-faulted in anew each time.
 std::vector<std::uint16_t>& approach_buffer() {
   thread_local std::vector<std::uint16_t> buffer;
   return buffer;
