@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
@@ -18,6 +20,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 struct Candidate {
   double cost;
   Cell q;
+  int d;  // d(p, q), whose w_b multiple `cost` is in exact mode
 };
 
 bool lex_less(const Candidate& a, const Candidate& b) {
@@ -32,12 +35,28 @@ std::vector<std::vector<Candidate>>& order_buffers() {
   return buffers;
 }
 
+// d(from, to) for one `to` and many `from`: one pinned row read at the cells' dense indices
+// (DistanceTable::pinned_row), or the table's lookup when the row is not pinned.
+class RowReader {
+ public:
+  RowReader(const DistanceTable& dist, Cell to) : dist_(dist), to_(to), row_(dist.pinned_row(to)) {}
+  int operator()(Cell from, std::int32_t dense_from) const {
+    return row_ ? row_[static_cast<std::size_t>(dense_from)] : dist_(from, to_);
+  }
+
+ private:
+  const DistanceTable& dist_;
+  Cell to_;
+  const std::uint16_t* row_;
+};
+
 }  // namespace
 
 struct GreedyContext::Impl {
   struct DestClass {
     const std::vector<Cell>* cells = nullptr;
-    std::vector<int> term;  // destination_term per cell of `cells`
+    std::vector<int> term;            // destination_term per cell of `cells`
+    std::vector<std::int32_t> dense;  // DistanceTable::dense_index per cell of `cells`
   };
   struct Slot {
     int dclass = 0;
@@ -45,9 +64,12 @@ struct GreedyContext::Impl {
     int pidx = 0;
     int start_term = 0;
   };
-  struct TaskAt {
-    int n;
+  // The open tasks of one slot at one start cell, ascending: the first one not done is the
+  // slot's task there (all of them pay the same service cost). `id` numbers these lists.
+  struct SlotTasks {
     int slot;
+    int id;
+    std::vector<int> tasks;
   };
   // A slot's destinations (q != p) by (service cost, q), computed on first use and sorted only as
   // far as read. Shared by A_initial and every LNS repair of one allocation call, so a repair
@@ -60,23 +82,56 @@ struct GreedyContext::Impl {
   };
   // The k-th destination of `slot` in order, or nullptr past the end.
   const Candidate* destination(int slot, std::size_t k, const CostModel& model) const;
+  // Builds a slot's order completely by a counting sort on the distance d(q, p) (see
+  // bucket_orders).
+  void bucket_order(int slot, const CostModel& model) const;
+  // Plain M2M with w_b > 0: the service cost is w_b * d(p, q), strictly increasing in the small
+  // integer d, so (cost, q) order is (d, q) order and a counting sort over d (cells visited in
+  // increasing order) builds it in two passes instead of a comparison sort (the sort was 38% of
+  // A_initial at M = N = 150 on 27x50, callgrind). With SKU terms, or w_b = 0, the comparison
+  // sort stays.
+  bool bucket_orders = false;
+  // Exact mode, bucket_orders with w_b = an integer times a power of two, at most 36 bits wide:
+  // then every cost is w_b times an integer distance sum below 2^17, exact in double, and the
+  // greedy compares those sums as integers (true for the paper's w_b = 1).
+  bool exact = false;
   int grid_size = 0;
   std::vector<DestClass> classes;
   std::vector<Slot> slots;
-  std::vector<Cell> starts;                   // distinct start cells, ascending (pidx order)
-  std::vector<std::vector<TaskAt>> tasks_at;  // per pidx, ascending n
-  std::vector<std::vector<int>> task_starts;  // per task, its pidx
-  std::vector<int> allocatable;               // tasks with both sets non-empty
+  std::vector<Cell> starts;                      // distinct start cells, ascending (pidx order)
+  std::vector<std::int32_t> start_dense;         // per pidx, DistanceTable::dense_index
+  std::vector<std::vector<SlotTasks>> slots_at;  // per pidx
+  int slot_task_lists = 0;                       // SlotTasks::id < this
+  std::vector<std::vector<int>> set_starts;      // per cell set (of start cells), its pidx
+  std::vector<int> allocatable;                  // tasks with both sets non-empty
   // Lazily filled caches: a context serves one allocation call on one thread.
   mutable std::vector<SlotOrder> orders;  // per slot
-  // d(sequence_end of robot m, start pidx) at [m * starts.size() + pidx], built on first use: a
-  // robot whose plan is empty approaches from there in A_initial and in every repair of the LNS.
+  // Outside exact mode: d(sequence_end of robot m, start pidx) at [m * starts.size() + pidx],
+  // built on first use: a robot whose plan is empty approaches from there in A_initial and in
+  // every repair of the LNS.
   // 16-bit distances, not costs: a repair scans them for every robot, and at 1,000 robots and
   // 3,300 start cells doubles were 26 MB read per repair (memory-bound); the cost is formed from
   // the distance by the same expression as everywhere else.
   const std::uint16_t* distances_from_sequence_end(const CostModel& model) const;
   mutable std::vector<std::uint16_t> dist0;
   mutable bool dist0_built = false;
+  // Exact mode, instead of dist0: per start pidx, the kNearRobots robots nearest to it from
+  // their RobotView::sequence_end, by (d, m), at [pidx * near_size, (pidx + 1) * near_size),
+  // built when a run first needs that start (one distance row per start, as dist0; only the
+  // starts that stay in some run's scans: at tick 0 of warehouse-20-40-10-2-1, 242 of 7,000+).
+  // A robot still at its sequence end approaches p from there; the nearest of them not yet full
+  // is the first eligible entry.
+  struct NearRobot {
+    std::int32_t d;
+    int m;
+  };
+  static constexpr std::size_t kNearRobots = 16;
+  const NearRobot* nearest_robots(std::size_t pidx, const CostModel& model) const;
+  mutable std::vector<NearRobot> near;
+  mutable std::vector<char> near_built;            // per pidx
+  mutable std::vector<int> robots_by_cell;         // robots by sequence end, for row-order reads
+  mutable std::vector<std::int32_t> robots_dense;  // DistanceTable::dense_index of those ends
+  std::size_t near_size = 0;
 
   ~Impl() {
     auto& buffers = order_buffers();
@@ -88,6 +143,7 @@ struct GreedyContext::Impl {
 const Candidate* GreedyContext::Impl::destination(int slot, std::size_t k,
                                                   const CostModel& model) const {
   SlotOrder& o = orders[static_cast<std::size_t>(slot)];
+  if (!o.built && bucket_orders) bucket_order(slot, model);
   if (!o.built) {
     const Slot& info = slots[static_cast<std::size_t>(slot)];
     const DestClass& dc = classes[static_cast<std::size_t>(info.dclass)];
@@ -102,7 +158,8 @@ const Candidate* GreedyContext::Impl::destination(int slot, std::size_t k,
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const Cell q = cells[i];
       if (q == info.p) continue;
-      o.order.push_back({model.service_from(model.d(q, info.p), info.start_term + dc.term[i]), q});
+      const int d = model.d(q, info.p);
+      o.order.push_back({model.service_from(d, info.start_term + dc.term[i]), q, d});
     }
     o.built = true;
   }
@@ -117,6 +174,49 @@ const Candidate* GreedyContext::Impl::destination(int slot, std::size_t k,
     o.sorted = upto;
   }
   return &o.order[k];
+}
+
+void GreedyContext::Impl::bucket_order(int slot, const CostModel& model) const {
+  SlotOrder& o = orders[static_cast<std::size_t>(slot)];
+  const Slot& info = slots[static_cast<std::size_t>(slot)];
+  const DestClass& dc = classes[static_cast<std::size_t>(info.dclass)];
+  const std::vector<Cell>& cells = *dc.cells;
+  thread_local std::vector<std::uint16_t> dist;
+  thread_local std::vector<std::uint32_t> count;
+  dist.resize(cells.size());
+  const RowReader d_to_p(*model.problem().dist, info.p);
+  // Keys: d for reachable cells, one past the largest reachable d for unreachable ones
+  // (kUnreachable, the largest distance of all), none for q = p.
+  int top = 0;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const int d = d_to_p(cells[i], dc.dense[i]);
+    dist[i] = static_cast<std::uint16_t>(d);
+    if (d != DistanceTable::kUnreachable) top = std::max(top, d);
+  }
+  const auto key = [&](std::uint16_t d) {
+    return d == DistanceTable::kUnreachable ? static_cast<std::size_t>(top) + 1 : std::size_t{d};
+  };
+  count.assign(static_cast<std::size_t>(top) + 3, 0);
+  const auto self = std::lower_bound(cells.begin(), cells.end(), info.p);
+  const std::size_t skip = self != cells.end() && *self == info.p
+                               ? static_cast<std::size_t>(self - cells.begin())
+                               : cells.size();
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    if (i != skip) ++count[key(dist[i]) + 1];
+  for (std::size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
+  auto& buffers = order_buffers();
+  if (!buffers.empty()) {
+    o.order = std::move(buffers.back());
+    buffers.pop_back();
+  }
+  o.order.resize(cells.size() - (skip < cells.size() ? 1 : 0));
+  // Stable: within one distance, cells stay in increasing order.
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    if (i != skip)
+      o.order[count[key(dist[i])]++] = {model.service_from(dist[i], info.start_term), cells[i],
+                                        dist[i]};
+  o.sorted = o.order.size();
+  o.built = true;
 }
 
 const std::uint16_t* GreedyContext::Impl::distances_from_sequence_end(
@@ -134,12 +234,55 @@ const std::uint16_t* GreedyContext::Impl::distances_from_sequence_end(
     return robots[static_cast<std::size_t>(a)].sequence_end <
            robots[static_cast<std::size_t>(b)].sequence_end;
   });
-  for (std::size_t i = 0; i < n_starts; ++i)
-    for (const int m : by_cell)
-      dist0[static_cast<std::size_t>(m) * n_starts + i] = static_cast<std::uint16_t>(
-          model.d(robots[static_cast<std::size_t>(m)].sequence_end, starts[i]));
+  const DistanceTable& table = *model.problem().dist;
+  std::vector<std::int32_t> dense(robots.size());
+  for (std::size_t m = 0; m < robots.size(); ++m)
+    dense[m] = table.dense_index(robots[m].sequence_end);
+  for (std::size_t i = 0; i < n_starts; ++i) {
+    const RowReader d_to_start(table, starts[i]);
+    for (const int m : by_cell) {
+      const auto mm = static_cast<std::size_t>(m);
+      dist0[mm * n_starts + i] =
+          static_cast<std::uint16_t>(d_to_start(robots[mm].sequence_end, dense[mm]));
+    }
+  }
   dist0_built = true;
   return dist0.data();
+}
+
+const GreedyContext::Impl::NearRobot* GreedyContext::Impl::nearest_robots(
+    std::size_t pidx, const CostModel& model) const {
+  NearRobot* top = near.data() + pidx * near_size;
+  if (near_built[pidx]) return top;
+  const auto& robots = model.problem().robots;
+  const DistanceTable& table = *model.problem().dist;
+  if (robots_by_cell.empty()) {
+    // Rows read at the robots' cells in increasing order (see distances_from_sequence_end).
+    robots_by_cell.resize(robots.size());
+    for (std::size_t m = 0; m < robots.size(); ++m) robots_by_cell[m] = static_cast<int>(m);
+    std::sort(robots_by_cell.begin(), robots_by_cell.end(), [&](int a, int b) {
+      return robots[static_cast<std::size_t>(a)].sequence_end <
+             robots[static_cast<std::size_t>(b)].sequence_end;
+    });
+    robots_dense.resize(robots.size());
+    for (std::size_t m = 0; m < robots.size(); ++m)
+      robots_dense[m] = table.dense_index(robots[m].sequence_end);
+  }
+  const auto less = [](const NearRobot& a, const NearRobot& b) {
+    return a.d < b.d || (a.d == b.d && a.m < b.m);
+  };
+  const RowReader d_to_start(table, starts[pidx]);
+  std::size_t size = 0;
+  for (const int m : robots_by_cell) {
+    const auto mm = static_cast<std::size_t>(m);
+    const NearRobot e{d_to_start(robots[mm].sequence_end, robots_dense[mm]), m};
+    if (size == near_size && !less(e, top[size - 1])) continue;
+    std::size_t at = size < near_size ? size++ : size - 1;
+    for (; at > 0 && less(e, top[at - 1]); --at) top[at] = top[at - 1];
+    top[at] = e;
+  }
+  near_built[pidx] = 1;
+  return top;
 }
 
 GreedyContext::GreedyContext(const CostModel& model)
@@ -165,8 +308,16 @@ GreedyContext::GreedyContext(const CostModel& model)
       pidx_of[static_cast<std::size_t>(p)] = static_cast<int>(c.starts.size());
       c.starts.push_back(p);
     }
-  c.tasks_at.resize(c.starts.size());
-  c.task_starts.resize(n_tasks);
+  c.slots_at.resize(c.starts.size());
+  c.set_starts.resize(problem.cell_sets.size());
+  for (const Cell p : c.starts) c.start_dense.push_back(problem.dist->dense_index(p));
+  const CostWeights& w = model.weights();
+  c.bucket_orders = !w.use_sku && w.w_b > 0 && std::isnormal(w.w_b) &&
+                    std::isfinite(w.w_b * DistanceTable::kUnreachable) && std::isfinite(w.w_s);
+  int exponent = 0;
+  const double mantissa = std::frexp(w.w_b, &exponent);
+  c.exact = c.bucket_orders && std::ldexp(mantissa, 36) == std::floor(std::ldexp(mantissa, 36)) &&
+            std::isfinite(w.w_b * (1 << 18));
 
   const bool sku = model.weights().use_sku;
   std::unordered_map<std::int64_t, int> class_of, slot_of;
@@ -185,6 +336,7 @@ GreedyContext::GreedyContext(const CostModel& model)
       Impl::DestClass dc;
       dc.cells = &dests;
       dc.term.resize(dests.size(), 0);
+      for (const Cell q : dests) dc.dense.push_back(problem.dist->dense_index(q));
       if (sku)
         for (std::size_t i = 0; i < dests.size(); ++i)
           dc.term[i] = model.destination_term(static_cast<int>(n), dests[i]);
@@ -192,21 +344,42 @@ GreedyContext::GreedyContext(const CostModel& model)
     }
     const int dclass = it->second;
     c.allocatable.push_back(static_cast<int>(n));
+    auto& set_starts = c.set_starts[static_cast<std::size_t>(t.start_set)];
+    const bool first_of_set = set_starts.empty();
     for (const Cell p : starts) {
       const int pidx = pidx_of[static_cast<std::size_t>(p)];
       const std::int64_t skey = std::int64_t{dclass} * (c.grid_size + 1) + p;
       const auto [sit, sfresh] = slot_of.try_emplace(skey, static_cast<int>(c.slots.size()));
       if (sfresh) c.slots.push_back({dclass, p, pidx, model.start_term(static_cast<int>(n), p)});
-      c.tasks_at[static_cast<std::size_t>(pidx)].push_back({static_cast<int>(n), sit->second});
-      c.task_starts[n].push_back(pidx);
+      auto& at = c.slots_at[static_cast<std::size_t>(pidx)];
+      auto st = std::find_if(at.begin(), at.end(),
+                             [&](const Impl::SlotTasks& x) { return x.slot == sit->second; });
+      if (st == at.end()) {
+        at.push_back({sit->second, c.slot_task_lists++, {}});
+        st = at.end() - 1;
+      }
+      st->tasks.push_back(static_cast<int>(n));
+      if (first_of_set) set_starts.push_back(pidx);
     }
   }
   c.orders.resize(c.slots.size());
+  if (c.exact) {
+    c.near_size = std::min(Impl::kNearRobots, problem.robots.size());
+    c.near.resize(c.starts.size() * c.near_size);
+    c.near_built.assign(c.starts.size(), 0);
+  }
 }
 
 GreedyContext::~GreedyContext() = default;
 
 namespace {
+
+// Exact mode's approach rows (moved robots x start cells) are recycled between the greedy runs
+// of a thread: a fresh buffer per repair was page-faulted in anew each time.
+std::vector<std::uint16_t>& approach_buffer() {
+  thread_local std::vector<std::uint16_t> buffer;
+  return buffer;
+}
 
 // One greedy run over a partial plan.
 class GreedyRun {
@@ -218,7 +391,8 @@ class GreedyRun {
         plan_(plan),
         used_(static_cast<std::size_t>(c_.grid_size), 0),
         done_(problem_.tasks.size(), 0),
-        robots_(problem_.robots.size()) {
+        robots_(problem_.robots.size()),
+        exact_(c_.exact) {
     plan_.steps.resize(problem_.robots.size());
     for (std::size_t m = 0; m < robots_.size(); ++m) {
       robots_[m].end = plan_end(problem_, plan_, m);
@@ -238,23 +412,29 @@ class GreedyRun {
     if (!any) return;
     // Only the start cells and slots of open tasks take part (a repair has few open tasks).
     // Local start indices follow increasing cells, as the tie-breaking needs.
+    // Tasks of one start set share its cells (outbound tasks of one SKU): one visit per set.
     local_.assign(c_.starts.size(), -1);
-    std::vector<char> slot_on(c_.slots.size(), 0);
+    std::vector<char> slot_on(c_.slots.size(), 0), set_on(problem_.cell_sets.size(), 0);
     for (const int n : c_.allocatable) {
       if (done_[static_cast<std::size_t>(n)]) continue;
-      for (const int pidx : c_.task_starts[static_cast<std::size_t>(n)])
+      const auto set =
+          static_cast<std::size_t>(problem_.tasks[static_cast<std::size_t>(n)].start_set);
+      if (set_on[set]) continue;
+      set_on[set] = 1;
+      for (const int pidx : c_.set_starts[set])
         if (local_[static_cast<std::size_t>(pidx)] < 0) {
           local_[static_cast<std::size_t>(pidx)] = 0;
           active_.push_back(pidx);
         }
     }
     std::sort(active_.begin(), active_.end());
+    cursor_.assign(static_cast<std::size_t>(c_.slot_task_lists), 0);
     for (std::size_t i = 0; i < active_.size(); ++i) {
       local_[static_cast<std::size_t>(active_[i])] = static_cast<int>(i);
-      for (const auto& ta : c_.tasks_at[static_cast<std::size_t>(active_[i])])
-        if (!done_[static_cast<std::size_t>(ta.n)] && !slot_on[static_cast<std::size_t>(ta.slot)]) {
-          slot_on[static_cast<std::size_t>(ta.slot)] = 1;
-          active_slots_.push_back(ta.slot);
+      for (const auto& st : c_.slots_at[static_cast<std::size_t>(active_[i])])
+        if (open_task(st) >= 0 && !slot_on[static_cast<std::size_t>(st.slot)]) {
+          slot_on[static_cast<std::size_t>(st.slot)] = 1;
+          active_slots_.push_back(st.slot);
         }
     }
     slots_.resize(c_.slots.size());
@@ -262,8 +442,13 @@ class GreedyRun {
     best_cost_.resize(static_cast<Eigen::Index>(active_.size()));
     best_task_.resize(active_.size());
     best_slot_.resize(active_.size());
+    best_distance_.resize(active_.size());
     for (std::size_t i = 0; i < active_.size(); ++i) refresh_start(static_cast<int>(i));
     compact_starts();
+    if (exact_) {
+      run_by_start();
+      return;
+    }
     // Robots still at their sequence end read d from the context; the others get a C_AS
     // column of their own, filled from the distance table.
     dist0_ = c_.distances_from_sequence_end(model_);
@@ -301,6 +486,7 @@ class GreedyRun {
     Cell end = kNoCell;
     int count = 0;
     std::uint32_t stamp = 0;
+    int row = -1;  // exact mode: its approach row (approach_row), or -1
   };
   struct SlotState {
     std::uint32_t head = 0;  // position in the slot's destination order
@@ -336,6 +522,7 @@ class GreedyRun {
       best_cost_[static_cast<Eigen::Index>(kept)] = best_cost_[static_cast<Eigen::Index>(i)];
       best_task_[kept] = best_task_[i];
       best_slot_[kept] = best_slot_[i];
+      best_distance_[kept] = best_distance_[i];
       local_[pidx] = static_cast<int>(kept);
       ++kept;
     }
@@ -343,6 +530,7 @@ class GreedyRun {
     best_cost_.conservativeResize(static_cast<Eigen::Index>(kept));
     best_task_.resize(kept);
     best_slot_.resize(kept);
+    best_distance_.resize(kept);
     std::erase_if(active_slots_, [&](int slot) {
       return !slots_[static_cast<std::size_t>(slot)].valid ||
              local_[static_cast<std::size_t>(c_.slots[static_cast<std::size_t>(slot)].pidx)] < 0;
@@ -371,18 +559,30 @@ class GreedyRun {
     const auto ii = static_cast<std::size_t>(i);
     best_cost_[i] = kInf;
     best_task_[ii] = -1;
+    best_distance_[ii] = kNoDistance;
     const auto pidx = static_cast<std::size_t>(active_[ii]);
     if (used(c_.starts[pidx])) return;
-    for (const auto& ta : c_.tasks_at[pidx]) {  // ascending n: the first strict minimum wins ties
-      if (done_[static_cast<std::size_t>(ta.n)]) continue;
-      const SlotState& s = slots_[static_cast<std::size_t>(ta.slot)];
+    for (const auto& st : c_.slots_at[pidx]) {
+      const SlotState& s = slots_[static_cast<std::size_t>(st.slot)];
       if (!s.valid) continue;
-      if (s.best.cost < best_cost_[i]) {
+      const int n = open_task(st);
+      if (n < 0) continue;
+      if (s.best.cost < best_cost_[i] || (s.best.cost == best_cost_[i] && n < best_task_[ii])) {
         best_cost_[i] = s.best.cost;
-        best_task_[ii] = ta.n;
-        best_slot_[ii] = ta.slot;
+        best_task_[ii] = n;
+        best_slot_[ii] = st.slot;
+        best_distance_[ii] = s.best.d;
       }
     }
+  }
+
+  // The first task of `st` not done, or -1. Tasks are only ever done during a run, so the
+  // list's cursor only moves forward.
+  int open_task(const GreedyContext::Impl::SlotTasks& st) {
+    int& k = cursor_[static_cast<std::size_t>(st.id)];
+    const auto size = static_cast<int>(st.tasks.size());
+    while (k < size && done_[static_cast<std::size_t>(st.tasks[static_cast<std::size_t>(k)])]) ++k;
+    return k < size ? st.tasks[static_cast<std::size_t>(k)] : -1;
   }
 
   // C_AS[:, m] from robot m's sequence end (which is not its RobotView::sequence_end).
@@ -395,8 +595,151 @@ class GreedyRun {
     }
     std::vector<double>& col = columns_[static_cast<std::size_t>(k)];
     col.resize(active_.size());
-    for (std::size_t i = 0; i < active_.size(); ++i)
-      col[i] = model_.approach_from(model_.d(c_.starts[static_cast<std::size_t>(active_[i])], end));
+    const RowReader d_to_end(*problem_.dist, end);
+    for (std::size_t i = 0; i < active_.size(); ++i) {
+      const auto pidx = static_cast<std::size_t>(active_[i]);
+      col[i] = model_.approach_from(d_to_end(c_.starts[pidx], c_.start_dense[pidx]));
+    }
+  }
+
+  // ---- Exact mode: the greedy by start cell.
+  // Per start cell i its owner, the robot not yet full that reaches it first, least (d, m): the
+  // nearest eligible entry of the context's nearest_robots among robots still at their sequence
+  // end, or a robot that moved, through its approach row. The cheapest (robot, start) pair of
+  // start i is then (owner, i), since every robot pays the same service cost there, and the
+  // greedy's choice is the least (d_owner + service distance, owner, task, i) over the start
+  // cells: one pass. After a commit only the committing robot changes: starts it owned look for
+  // a new owner, the others compare it once. A start that loses its task or cell needs no robot
+  // work at all. The robot-major heap rescanned every start cell for each robot whose key went
+  // stale: at 1,000 robots one commit to the only free station staled ~200 keys of ~500 starts.
+
+  // Robot m's distances from its sequence end (after it moved) to the run's start cells.
+  void fill_approach_row(int m) {
+    Robot& r = robots_[static_cast<std::size_t>(m)];
+    if (r.row < 0) {
+      if (free_rows_.empty()) {
+        r.row = rows_used_++;
+        approach_rows_.resize(static_cast<std::size_t>(rows_used_) * active_.size());
+      } else {
+        r.row = free_rows_.back();
+        free_rows_.pop_back();
+      }
+    }
+    std::uint16_t* row = approach_rows_.data() + static_cast<std::size_t>(r.row) * active_.size();
+    const RowReader d_to_end(*problem_.dist, r.end);
+    for (std::size_t i = 0; i < active_.size(); ++i) {
+      const auto pidx = static_cast<std::size_t>(active_[i]);
+      row[i] = static_cast<std::uint16_t>(d_to_end(c_.starts[pidx], c_.start_dense[pidx]));
+    }
+  }
+  const std::uint16_t* row_of(int m) const {
+    return approach_rows_.data() +
+           static_cast<std::size_t>(robots_[static_cast<std::size_t>(m)].row) * active_.size();
+  }
+  bool eligible(std::size_t m) const { return robots_[m].count < problem_.beta; }
+  bool at_sequence_end(std::size_t m) const {
+    return robots_[m].end == problem_.robots[m].sequence_end;
+  }
+
+  // The owner of start i from scratch.
+  void find_owner(std::size_t i) {
+    std::int32_t d = kNoDistance;
+    int owner = -1;
+    const auto pidx = static_cast<std::size_t>(active_[i]);
+    // No robot left at its sequence end (typical of LNS repairs with few robots): only the
+    // moved ones can own a start.
+    bool found = idle_ == 0;
+    const GreedyContext::Impl::NearRobot* near = found ? nullptr : c_.nearest_robots(pidx, model_);
+    for (std::size_t j = 0; j < c_.near_size && !found; ++j) {
+      const auto m = static_cast<std::size_t>(near[j].m);
+      if (eligible(m) && at_sequence_end(m)) {
+        d = near[j].d;
+        owner = near[j].m;
+        found = true;
+      }
+    }
+    if (!found && c_.near_size < robots_.size()) {
+      // Every listed robot moved or is full: the others, from the distance table.
+      for (std::size_t m = 0; m < robots_.size(); ++m) {
+        if (!eligible(m) || !at_sequence_end(m)) continue;
+        const int dm = model_.d(problem_.robots[m].sequence_end, c_.starts[pidx]);
+        if (dm < d) {
+          d = dm;
+          owner = static_cast<int>(m);
+        }
+      }
+    }
+    for (const int m : moved_) {
+      const std::int32_t dm = row_of(m)[i];
+      if (dm < d || (dm == d && m < owner)) {
+        d = dm;
+        owner = m;
+      }
+    }
+    owner_[i] = owner;
+    owner_d_[i] = d;
+  }
+
+  void run_by_start() {
+    rows_used_ = 0;
+    free_rows_.clear();
+    moved_.clear();
+    idle_ = 0;
+    for (std::size_t m = 0; m < robots_.size(); ++m) {
+      if (!eligible(m)) continue;
+      if (at_sequence_end(m)) {
+        ++idle_;
+      } else {
+        fill_approach_row(static_cast<int>(m));
+        moved_.push_back(static_cast<int>(m));
+      }
+    }
+    const std::size_t n = active_.size();
+    owner_.resize(n);
+    owner_d_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) find_owner(i);
+    for (;;) {
+      std::int32_t least = kNoDistance;
+      for (std::size_t i = 0; i < n; ++i) least = std::min(least, owner_d_[i] + best_distance_[i]);
+      if (least >= kNoDistance) return;
+      std::size_t bi = n;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (owner_d_[i] + best_distance_[i] != least) continue;
+        if (bi == n || owner_[i] < owner_[bi] ||
+            (owner_[i] == owner_[bi] && best_task_[i] < best_task_[bi]))
+          bi = i;
+      }
+      const int m = owner_[bi];
+      mask({0.0, m, best_task_[bi], c_.starts[static_cast<std::size_t>(active_[bi])],
+            slots_[static_cast<std::size_t>(best_slot_[bi])].best.q, 0});
+      // The robot moved to q, or is full: its row, then every start's owner.
+      Robot& r = robots_[static_cast<std::size_t>(m)];
+      const auto mm = static_cast<std::size_t>(m);
+      idle_ -= eligible(mm) && at_sequence_end(mm);
+      r.end = plan_.steps[mm].back().destination;
+      ++r.count;
+      idle_ += eligible(mm) && at_sequence_end(mm);
+      const bool was_moved = r.row >= 0;
+      const bool in = eligible(static_cast<std::size_t>(m));
+      if (in) fill_approach_row(m);
+      if (in && !was_moved) moved_.push_back(m);
+      if (!in && was_moved) {
+        std::erase(moved_, m);
+        free_rows_.push_back(r.row);
+        r.row = -1;
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        if (owner_[i] == m) {
+          find_owner(i);
+        } else if (in) {
+          const std::int32_t dm = row_of(m)[i];
+          if (dm < owner_d_[i] || (dm == owner_d_[i] && m < owner_[i])) {
+            owner_[i] = m;
+            owner_d_[i] = dm;
+          }
+        }
+      }
+    }
   }
 
   // Pushes robot m's best quadruple, the lexicographically least (cost, n, p) over start
@@ -437,13 +780,29 @@ class GreedyRun {
   }
 
   void commit(const Key& k) {
+    mask(k);
+    Robot& r = robots_[static_cast<std::size_t>(k.m)];
+    r.end = k.q;
+    ++r.count;
+    if (r.count >= problem_.beta) {
+      ++r.stamp;
+      return;
+    }
+    fill_column(k.m);
+    requeue(k.m);
+  }
+
+  // Appends (n, p, q) to robot m's sequence, masks n, p and q, and updates the start cells
+  // and slots they touch.
+  void mask(const Key& k) {
     plan_.steps[static_cast<std::size_t>(k.m)].push_back({k.n, k.p, k.q});
     done_[static_cast<std::size_t>(k.n)] = 1;
     used_[static_cast<std::size_t>(k.p)] = 1;
     used_[static_cast<std::size_t>(k.q)] = 1;
     // Only start cells that lost a task, a cell, or a slot destination change their best.
     dirty_.clear();
-    for (const int pidx : c_.task_starts[static_cast<std::size_t>(k.n)])
+    for (const int pidx : c_.set_starts[static_cast<std::size_t>(
+             problem_.tasks[static_cast<std::size_t>(k.n)].start_set)])
       dirty_.push_back(local_[static_cast<std::size_t>(pidx)]);
     for (const int slot : active_slots_) {
       SlotState& st = slots_[static_cast<std::size_t>(slot)];
@@ -461,16 +820,6 @@ class GreedyRun {
     }
     for (const int i : dirty_)
       if (i >= 0) refresh_start(i);
-
-    Robot& r = robots_[static_cast<std::size_t>(k.m)];
-    r.end = k.q;
-    ++r.count;
-    if (r.count >= problem_.beta) {
-      ++r.stamp;
-      return;
-    }
-    fill_column(k.m);
-    requeue(k.m);
   }
 
   const CostModel& model_;
@@ -482,11 +831,24 @@ class GreedyRun {
   std::vector<Robot> robots_;
   Eigen::ArrayXd best_cost_;  // per start cell
   std::vector<int> best_task_, best_slot_;
+  // Exact mode: the service distance of best_cost_ (kNoDistance for +inf), and per robot its
+  // approach row (approach_row); best_cost_ stays the double the heap's keys are made from.
+  static constexpr std::int32_t kNoDistance = std::int32_t{1} << 29;
+  const bool exact_;
+  std::vector<std::int32_t> best_distance_;
+  std::vector<int> owner_;             // per start: its owner robot, or -1
+  std::vector<std::int32_t> owner_d_;  // per start: the owner's distance, or kNoDistance
+  std::vector<int> moved_;             // robots not full and away from their sequence end
+  std::vector<int> free_rows_;         // approach rows of robots that became full
+  int rows_used_ = 0;
+  int idle_ = 0;  // robots not full and still at their sequence end
+  std::vector<std::uint16_t>& approach_rows_ = approach_buffer();
   const std::uint16_t* dist0_ = nullptr;      // the context's d from sequence ends
   std::vector<int> column_of_;                // per robot: its C_AS column, or -1 (use dist0_)
   std::vector<std::vector<double>> columns_;  // C_AS columns of robots that moved, per start
   int columns_used_ = 0;
   std::vector<int> dirty_;
+  std::vector<int> cursor_;        // per SlotTasks list: its first task that may be open
   std::vector<int> local_;         // start index -> local index among active_, or -1
   std::vector<int> active_;        // start indices of open tasks, ascending
   std::vector<int> active_slots_;  // slots of open tasks
