@@ -84,6 +84,7 @@ TEST_CASE("A planner parameter out of range exits with code 2 naming it", "[cli]
   const Outcome o = run_cli("validate '" + bad.string() + "'");
   CHECK(o.code == 2);
   CHECK_THAT(o.err, Contains("ecbs_w.yaml") && Contains("planner.w") && Contains("[1, 10]"));
+  fs::remove(bad);
 }
 
 TEST_CASE("pbs restart_backtracks out of range exits with code 2 naming it", "[cli][pbs]") {
