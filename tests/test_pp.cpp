@@ -1,7 +1,8 @@
 // Prioritized planning with random restarts (mapf/prioritized_planning.hpp) and the `pp` plugin:
 // a target conflict that the fixed first order cannot solve and a restart can; on random tiny
 // instances every plan valid and never cheaper than the optimum (tiny_mapf.hpp); the same seed
-// gives the same plans; the deadlock fallback's substitute goals; the plugin's parameters.
+// gives the same plans; the deadlock fallback's substitute goals; the plugin's parameters; the
+// windowed recovery of a lifelong round that no full-horizon order solves.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <limits>
@@ -15,6 +16,7 @@
 #include "tiny_mapf.hpp"
 #include "util/input_error.hpp"
 #include "util/rng.hpp"
+#include "window_validation.hpp"
 
 namespace {
 
@@ -96,4 +98,37 @@ TEST_CASE("pp plugin: budget and seed, echoed; bad values rejected", "[pp]") {
   CHECK(p->budget().iterations == 7);
   CHECK_THROWS_WITH(make_pp("{seed: -1}"), Catch::Contains("planner.seed"));
   CHECK_THROWS_WITH(make_pp("{restarts: 3}"), Catch::Contains("restarts"));
+}
+
+TEST_CASE("pp: recover() plans a round no order solves with the fallback window", "[pp]") {
+  // Two robots that must pass each other in a 1-wide corridor (they meet at t = 4..5): no full
+  // plan exists; with a window the second robot keeps clear of the first for W ticks.
+  const m2m::Grid g = m2m::test::grid_from_rows({".........."});
+  const m2m::DistanceTable dist(g);
+  const m2m::PlanningProblem problem{&g, &dist, {g.at(0, 0), g.at(0, 9)}, {g.at(0, 8), g.at(0, 1)}};
+  const std::string low = GENERATE(as<std::string>{}, "sipp", "astar");
+  const m2m::Budget budget{20, std::numeric_limits<double>::infinity()};
+  for (const int w : {2, 6}) {
+    const auto pp = make_pp("{fallback_window: " + std::to_string(w) + ", low_level: " + low + "}");
+    INFO("low level " << low << ", window " << w);
+    CHECK_FALSE(pp->plan(problem, budget).success);
+    const m2m::PlanResult r = pp->recover(problem, budget);
+    REQUIRE(r.success);
+    CHECK(r.valid_for == w);
+    for (std::size_t i = 0; i < 2; ++i) {
+      CHECK(r.paths[i].front() == problem.starts[i]);
+      CHECK(r.paths[i].back() == problem.goals[i]);
+    }
+    CHECK(m2m::test::validate_window(g, problem.starts, r.paths, w) == "");
+  }
+  CHECK_FALSE(make_pp("{fallback_window: 0}")->recover(problem, budget).success);
+}
+
+TEST_CASE("pp plugin: low_level and fallback_window echoed and checked", "[pp]") {
+  const auto p = make_pp("{}");
+  CHECK(p->params()["fallback_window"] == 10);
+  CHECK(p->params()["low_level"] == "sipp");
+  CHECK_THROWS_WITH(make_pp("{low_level: dfs}"),
+                    Catch::Contains("planner.low_level") && Catch::Contains("astar"));
+  CHECK_THROWS_WITH(make_pp("{fallback_window: -1}"), Catch::Contains("planner.fallback_window"));
 }

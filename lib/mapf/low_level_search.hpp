@@ -8,7 +8,10 @@
 // and SIPP (sipp.hpp).
 #include <cstdint>
 #include <limits>
+#include <memory>
 
+#include "grid/distance_table.hpp"
+#include "grid/grid.hpp"
 #include "mapf/planner.hpp"
 #include "mapf/reservation_table.hpp"
 #include "util/budget.hpp"
@@ -42,5 +45,11 @@ class LowLevelSearch {
   int last_conflicts_ = 0;
   std::int64_t expansions_ = 0;
 };
+
+// The two implementations by name (planner parameter `low_level: sipp | astar`).
+enum class LowLevelKind { kSipp, kAStar };
+
+std::unique_ptr<LowLevelSearch> make_low_level_search(LowLevelKind kind, const Grid& grid,
+                                                      const DistanceTable& dist);
 
 }  // namespace m2m

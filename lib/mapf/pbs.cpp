@@ -11,8 +11,6 @@
 
 #include "mapf/plan_validation.hpp"
 #include "mapf/reservation_table.hpp"
-#include "mapf/sipp.hpp"
-#include "mapf/space_time_astar.hpp"
 #include "util/rng.hpp"
 
 namespace m2m {
@@ -44,10 +42,7 @@ class PbsSearch {
         n_(static_cast<int>(problem.starts.size())),
         words_((n_ + 63) / 64),
         window_(options.window > 0 ? options.window : LowLevelSearch::kNoWindow),
-        low_(options.low_level == PbsLowLevel::kSipp
-                 ? std::unique_ptr<LowLevelSearch>(new Sipp(*problem.grid, *problem.dist))
-                 : std::unique_ptr<LowLevelSearch>(
-                       new SpaceTimeAStar(*problem.grid, *problem.dist))),
+        low_(make_low_level_search(options.low_level, *problem.grid, *problem.dist)),
         hard_(problem.grid->size()),
         soft_(problem.grid->size()),
         tracker_(budget),

@@ -27,6 +27,7 @@
 // The pbs plugin uses it to recover lifelong rounds that full PBS cannot solve (pbs_planner.hpp).
 #include <cstdint>
 
+#include "mapf/low_level_search.hpp"
 #include "mapf/planner.hpp"
 #include "util/budget.hpp"
 
@@ -34,7 +35,7 @@ namespace m2m {
 
 // The low-level search: SIPP (sipp.hpp, the default, as in the public PBS) or space-time A*
 // (space_time_astar.hpp). Both return shortest paths under the same constraints.
-enum class PbsLowLevel { kSipp, kAStar };
+using PbsLowLevel = LowLevelKind;
 
 struct PbsOptions {
   int window = 0;  // 0: full paths

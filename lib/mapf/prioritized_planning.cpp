@@ -1,11 +1,11 @@
 #include "mapf/prioritized_planning.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <unordered_set>
 #include <utility>
 
 #include "mapf/reservation_table.hpp"
-#include "mapf/space_time_astar.hpp"
 
 namespace m2m {
 
@@ -27,7 +27,10 @@ PrioritizedPlan plan_prioritized(const PlanningProblem& problem, std::vector<int
   const Grid& grid = *problem.grid;
   const std::size_t n = problem.starts.size();
   PrioritizedPlan out;
-  SpaceTimeAStar astar(grid, *problem.dist);
+  const std::unique_ptr<LowLevelSearch> low =
+      make_low_level_search(options.low_level, grid, *problem.dist);
+  const int window = options.window > 0 ? options.window : LowLevelSearch::kNoWindow;
+  if (options.window > 0) out.result.valid_for = options.window;
   ReservationTable hard(grid.size()), none(grid.size());
   const std::unordered_set<Cell> goal_cells(problem.goals.begin(), problem.goals.end());
   std::vector<char> planned_cell(static_cast<std::size_t>(grid.size()));  // on an earlier path
@@ -41,8 +44,8 @@ PrioritizedPlan plan_prioritized(const PlanningProblem& problem, std::vector<int
     for (const int i : order) {
       const auto u = static_cast<std::size_t>(i);
       ++out.result.low_level_calls;
-      Path path = astar.find_path(problem.starts[u], problem.goals[u], hard, none,
-                                  SpaceTimeAStar::kNoWindow, &clock, budget.time_limit_s);
+      Path path = low->find_path(problem.starts[u], problem.goals[u], hard, none, window, &clock,
+                                 budget.time_limit_s);
       if (path.empty() && options.substitute_goals) {
         for (const Cell c : cells_nearest_first(grid, problem.starts[u],
                                                 static_cast<std::size_t>(options.max_candidates))) {
@@ -50,8 +53,8 @@ PrioritizedPlan plan_prioritized(const PlanningProblem& problem, std::vector<int
               (goal_cells.count(c) || planned_cell[static_cast<std::size_t>(c)]))
             continue;
           ++out.result.low_level_calls;
-          path = astar.find_path(problem.starts[u], c, hard, none, SpaceTimeAStar::kNoWindow,
-                                 &clock, budget.time_limit_s);
+          path = low->find_path(problem.starts[u], c, hard, none, window, &clock,
+                                budget.time_limit_s);
           if (!path.empty()) break;
         }
         if (!path.empty()) {

@@ -10,6 +10,10 @@
 //  - kShuffle: a uniformly random order from the caller's seeded Rng (random restarts).
 // It stops at the first finished pass, after `max_restarts` restarts, or when the budget ends
 // (passes: Budget::iterations counts every pass, the first included; wall time).
+// Windowed mode (`window` = w > 0, RHCR's bounded horizon, Li et al. AAAI 2021): each robot avoids
+// the earlier paths only up to time w, so a pass succeeds more often and the plan is
+// collision-free for its first w ticks (PlanResult::valid_for = w); the pp plugin uses it to
+// recover lifelong rounds that no full-horizon order solves, as PBS and ECBS do.
 //
 // Substitute goals (the fallback, a departure from DESIGN.md §2, which keeps the previous plan:
 // see the README). One unsolvable pair of goals, such as two robots crossing in a dead-end aisle,
@@ -24,6 +28,7 @@
 #include <limits>
 #include <vector>
 
+#include "mapf/low_level_search.hpp"
 #include "mapf/planner.hpp"
 #include "util/budget.hpp"
 #include "util/rng.hpp"
@@ -38,6 +43,8 @@ struct PrioritizedOptions {
   std::int64_t max_restarts = std::numeric_limits<std::int64_t>::max();
   RestartRule restart = RestartRule::kFailedFirst;
   Rng* rng = nullptr;  // required by kShuffle
+  int window = 0;      // 0: full paths
+  LowLevelKind low_level = LowLevelKind::kAStar;
 };
 
 struct PrioritizedPlan {
