@@ -15,6 +15,7 @@
 #include "mapf/planner.hpp"
 #include "mapf/reservation_table.hpp"
 #include "util/budget.hpp"
+#include "util/param_reader.hpp"
 
 namespace m2m {
 
@@ -51,5 +52,8 @@ enum class LowLevelKind { kSipp, kAStar };
 
 std::unique_ptr<LowLevelSearch> make_low_level_search(LowLevelKind kind, const Grid& grid,
                                                       const DistanceTable& dist);
+
+// Reads the planner parameter `low_level` ("sipp", the default, or "astar").
+LowLevelKind read_low_level(ParamReader& reader);
 
 }  // namespace m2m

@@ -10,9 +10,7 @@ PbsParams read_pbs_params(ParamReader& reader) {
   reader.read("budget", p.budget);
   reader.read("window", p.window, 0, 1000000);
   reader.read("replan_every", p.replan_every, 1, 1000000);
-  std::string low_level = "sipp";
-  reader.read("low_level", low_level, {"sipp", "astar"});
-  p.low_level = low_level == "astar" ? PbsLowLevel::kAStar : PbsLowLevel::kSipp;
+  p.low_level = read_low_level(reader);
   reader.read("restarts", p.restarts, 0, 1000000);
   reader.read("restart_backtracks", p.restart_backtracks, 0, 1000000000);
   reader.read("fallback_window", p.fallback_window, 0, 1000000);

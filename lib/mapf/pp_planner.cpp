@@ -13,9 +13,7 @@ PpParams read_pp_params(ParamReader& reader) {
   reader.read("budget", p.budget);
   reader.read("seed", p.seed, 0, std::numeric_limits<std::int64_t>::max());
   reader.read("fallback_window", p.fallback_window, 0, 1000000);
-  std::string low_level = "sipp";
-  reader.read("low_level", low_level, {"sipp", "astar"});
-  p.low_level = low_level == "astar" ? LowLevelKind::kAStar : LowLevelKind::kSipp;
+  p.low_level = read_low_level(reader);
   return p;
 }
 

@@ -53,8 +53,8 @@ PrioritizedPlan plan_prioritized(const PlanningProblem& problem, std::vector<int
               (goal_cells.count(c) || planned_cell[static_cast<std::size_t>(c)]))
             continue;
           ++out.result.low_level_calls;
-          path = low->find_path(problem.starts[u], c, hard, none, window, &clock,
-                                budget.time_limit_s);
+          path =
+              low->find_path(problem.starts[u], c, hard, none, window, &clock, budget.time_limit_s);
           if (!path.empty()) break;
         }
         if (!path.empty()) {
