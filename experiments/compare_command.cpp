@@ -14,8 +14,8 @@ namespace m2m {
 
 namespace {
 
-using Condition =
-    std::tuple<std::string, double, int, std::string>;  // map, density, agents, planner
+// map, density, agents, and the planner (comparing methods) or the method (comparing planners)
+using Condition = std::tuple<std::string, double, int, std::string>;
 
 // The metric's value in a run: a numeric field, or a dotted path into nested objects.
 std::optional<double> metric_of(const nlohmann::json& run, const std::string& metric) {
@@ -63,8 +63,10 @@ std::string seed_list(const std::map<std::uint64_t, double>& by_seed) {
 
 std::vector<ComparisonRow> compare_methods(const nlohmann::json& results,
                                            const std::string& baseline, const std::string& metric,
-                                           const std::string& file) {
-  // value[condition][method][seed], conditions and methods in first-seen order.
+                                           const std::string& file, CompareBy by) {
+  const bool by_planner = by == CompareBy::kPlanner;
+  const std::string what = by_planner ? "planner" : "method";
+  // value[condition][variant][seed], conditions and variants in first-seen order.
   std::vector<Condition> conditions;
   std::map<Condition, std::vector<std::string>> methods;
   std::map<Condition, std::map<std::string, std::map<std::uint64_t, double>>> value;
@@ -72,7 +74,10 @@ std::vector<ComparisonRow> compare_methods(const nlohmann::json& results,
   bool baseline_seen = false, metric_seen = false;
   for (const auto& r : results.at("runs")) {
     if (r.value("status", "") != "ok") continue;
-    const std::string method = r.at("method").get<std::string>();
+    const std::string method =
+        by_planner ? r.value("planner", "") : r.at("method").get<std::string>();
+    const std::string fixed =
+        by_planner ? r.at("method").get<std::string>() : r.value("planner", "");
     baseline_seen |= method == baseline;
     if (std::find(all_methods.begin(), all_methods.end(), method) == all_methods.end())
       all_methods.push_back(method);
@@ -80,7 +85,7 @@ std::vector<ComparisonRow> compare_methods(const nlohmann::json& results,
     if (!v) continue;
     metric_seen = true;
     const Condition c{r.at("map").get<std::string>(), r.at("density").get<double>(),
-                      r.at("agents").get<int>(), r.value("planner", "")};
+                      r.at("agents").get<int>(), fixed};
     if (!methods.count(c)) conditions.push_back(c);
     auto& ms = methods[c];
     if (std::find(ms.begin(), ms.end(), method) == ms.end()) ms.push_back(method);
@@ -90,8 +95,8 @@ std::vector<ComparisonRow> compare_methods(const nlohmann::json& results,
     std::string names;
     for (const auto& m : all_methods) names += (names.empty() ? "" : ", ") + m;
     throw_input_error(file, 0,
-                      "the baseline method '" + baseline + "' has no successful run (methods: " +
-                          (names.empty() ? "none" : names) + ")");
+                      "the baseline " + what + " '" + baseline + "' has no successful run (" +
+                          what + "s: " + (names.empty() ? "none" : names) + ")");
   }
   if (!metric_seen)
     throw_input_error(file, 0,
@@ -118,22 +123,51 @@ std::vector<ComparisonRow> compare_methods(const nlohmann::json& results,
                               ") and the baseline '" + baseline + "' (seeds " +
                               seed_list(base->second) + ") in " + condition_text(c) +
                               " with the metric '" + metric + "'");
-      ComparisonRow row{std::get<0>(c), std::get<1>(c), std::get<2>(c), std::get<3>(c),
-                        method,         mean(y),        mean(x),        paired_test(x, y)};
+      ComparisonRow row{std::get<0>(c),
+                        std::get<1>(c),
+                        std::get<2>(c),
+                        by_planner ? method : std::get<3>(c),
+                        by_planner ? std::get<3>(c) : method,
+                        mean(y),
+                        mean(x),
+                        paired_test(x, y)};
       rows.push_back(row);
     }
   }
   return rows;
 }
 
+nlohmann::json pool_results(const std::vector<nlohmann::json>& files,
+                            const std::vector<std::string>& names) {
+  nlohmann::json pooled = {{"runs", nlohmann::json::array()}};
+  std::map<std::string, std::size_t> first_file;  // run identity -> file index
+  for (std::size_t i = 0; i < files.size(); ++i)
+    for (const auto& r : files[i].at("runs")) {
+      const std::string id = r.at("map").get<std::string>() + "|" + r.at("density").dump() + "|" +
+                             r.at("agents").dump() + "|" + r.at("method").get<std::string>() + "|" +
+                             r.value("planner", "") + "|" + r.at("seed").dump();
+      const auto [it, fresh] = first_file.emplace(id, i);
+      if (!fresh)
+        throw_input_error(names[i], 0,
+                          "the run " + id +
+                              " (map|density|agents|method|planner|seed) is also in " +
+                              names[it->second] + "; compare pools files of different runs");
+      pooled["runs"].push_back(r);
+    }
+  return pooled;
+}
+
 std::string format_comparison(const std::vector<ComparisonRow>& rows, const std::string& baseline,
-                              const std::string& metric) {
+                              const std::string& metric, CompareBy by) {
+  const bool by_planner = by == CompareBy::kPlanner;
+  const std::string what = by_planner ? "planner" : "method";
   std::ostringstream out;
-  out << "Paired differences " << metric << "(method) - " << metric << "(" << baseline
+  out << "Paired differences " << metric << "(" << what << ") - " << metric << "(" << baseline
       << ") over common seeds: mean, 95% t interval, paired t-test and exact Wilcoxon "
          "signed-rank p (two-sided); * = paired t p < 0.05.\n\n";
-  out << "| map | density | agents | planner | method | n | " << baseline
-      << " | method | diff | 95% CI | diff % | p (t) | p (Wilcoxon) | |\n";
+  out << "| map | density | agents | " << (by_planner ? "method | planner" : "planner | method")
+      << " | n | " << baseline << " | " << what
+      << " | diff | 95% CI | diff % | p (t) | p (Wilcoxon) | |\n";
   out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ComparisonRow& r : rows) {
     const int digits = std::fabs(r.baseline_mean) >= 10 ? 2 : 4;
@@ -146,8 +180,9 @@ std::string format_comparison(const std::vector<ComparisonRow>& rows, const std:
         r.baseline_mean != 0.0 ? number(100.0 * t.mean_diff / r.baseline_mean, 1) : "-";
     std::ostringstream density;
     density << r.density;
-    out << "| " << r.map << " | " << density.str() << " | " << r.agents << " | " << r.planner
-        << " | " << r.method << " | " << t.n << " | " << number(r.baseline_mean, digits) << " | "
+    out << "| " << r.map << " | " << density.str() << " | " << r.agents << " | "
+        << (by_planner ? r.method : r.planner) << " | " << (by_planner ? r.planner : r.method)
+        << " | " << t.n << " | " << number(r.baseline_mean, digits) << " | "
         << number(r.method_mean, digits) << " | " << number(t.mean_diff, digits) << " | " << ci
         << " | " << rel << " | " << p_value(t.p_t) << " | " << p_value(t.p_wilcoxon) << " | "
         << (!std::isnan(t.p_t) && t.p_t < 0.05 ? "*" : "") << " |\n";

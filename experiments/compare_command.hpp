@@ -1,16 +1,20 @@
 #pragma once
-// `m2m compare RESULTS.json --baseline METHOD [--metric throughput_per_min]` (issue 14): for
-// every condition (map, density, agents, planner) that holds the baseline, and every other method
-// run in it, the paired difference method - baseline of the metric over the seeds both ran
-// (same seed = same inventory, task stream and robot starts), with its 95% t interval, the
-// paired t-test and the exact Wilcoxon signed-rank test (experiments/statistics.hpp). A row is
-// marked significant ("*") when the paired t-test gives p < 0.05; with 5 seeds the exact
+// `m2m compare RESULTS.json... --baseline NAME [--by method|planner] [--metric throughput_per_min]`
+// (issues 14 and 11): for every condition that holds the baseline, and every other variant run in
+// it, the paired difference variant - baseline of the metric over the seeds both ran (same seed =
+// same inventory, task stream and robot starts), with its 95% t interval, the paired t-test and
+// the exact Wilcoxon signed-rank test (experiments/statistics.hpp). The compared dimension is the
+// method (the default; a condition is map, density, agents, planner) or the planner (a condition
+// is map, density, agents, method), since the planner is one key per config: the runs of several
+// results files, one per planner, are pooled, e.g. PBS against ECBS with the same allocator.
+// A row is marked significant ("*") when the paired t-test gives p < 0.05; with 5 seeds the exact
 // Wilcoxon p cannot go below 0.0625, so it is reported beside it but does not decide.
 //
 // The metric is a numeric field of a run, or a path into one with dots ("utilization.idle",
 // "alloc_time_s.mean"); runs without it (older files) are left out.
-// Bad input (InputError, exit 2): the baseline has no run in the file; a method shares no seed
-// with the baseline in a condition; no run has the metric.
+// Bad input (InputError, exit 2): the baseline has no run in the file; a variant shares no seed
+// with the baseline in a condition; no run has the metric; one run (map, density, agents, method,
+// planner, seed) in two of the files.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -30,14 +34,21 @@ struct ComparisonRow {
   PairedTest test;  // of method - baseline
 };
 
-// The comparisons in the file's order of conditions and methods. `file` names the results file
+enum class CompareBy { kMethod, kPlanner };
+
+// The comparisons in the file's order of conditions and variants. `file` names the results file
 // in error messages.
 std::vector<ComparisonRow> compare_methods(const nlohmann::json& results,
                                            const std::string& baseline, const std::string& metric,
-                                           const std::string& file);
+                                           const std::string& file,
+                                           CompareBy by = CompareBy::kMethod);
+
+// The runs of several results files as one results document; `names` name them in errors.
+nlohmann::json pool_results(const std::vector<nlohmann::json>& files,
+                            const std::vector<std::string>& names);
 
 // The rows as a Markdown table with a one-line legend.
 std::string format_comparison(const std::vector<ComparisonRow>& rows, const std::string& baseline,
-                              const std::string& metric);
+                              const std::string& metric, CompareBy by = CompareBy::kMethod);
 
 }  // namespace m2m

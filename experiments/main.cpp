@@ -103,9 +103,16 @@ int cmd_tables(const std::string& path, const std::string& format) {
   return 0;
 }
 
-int cmd_compare(const std::string& path, const std::string& baseline, const std::string& metric) {
-  const auto rows = compare_methods(read_results(path), baseline, metric, path);
-  std::fputs(format_comparison(rows, baseline, metric).c_str(), stdout);
+int cmd_compare(const std::vector<std::string>& paths, const std::string& baseline,
+                const std::string& metric, const std::string& by_name) {
+  const CompareBy by = by_name == "planner" ? CompareBy::kPlanner : CompareBy::kMethod;
+  std::vector<nlohmann::json> files;
+  for (const auto& p : paths) files.push_back(read_results(p));
+  const nlohmann::json pooled = files.size() == 1 ? files.front() : pool_results(files, paths);
+  std::string name = paths.front();
+  for (std::size_t i = 1; i < paths.size(); ++i) name += ", " + paths[i];
+  const auto rows = compare_methods(pooled, baseline, metric, name, by);
+  std::fputs(format_comparison(rows, baseline, metric, by).c_str(), stdout);
   return 0;
 }
 
@@ -212,8 +219,14 @@ int main(int argc, char** argv) {
 
   auto* compare = app.add_subcommand(
       "compare", "paired differences of every method against a baseline, with 95% CIs and tests");
-  compare->add_option("results", results_path, "results JSON")->required();
-  compare->add_option("--baseline", compare_baseline, "the method to compare against")->required();
+  std::vector<std::string> compare_inputs;
+  std::string compare_by = "method";
+  compare->add_option("results", compare_inputs, "results JSON (several: their runs pooled)")
+      ->required();
+  compare->add_option("--baseline", compare_baseline, "the method (or planner) to compare against")
+      ->required();
+  compare->add_option("--by", compare_by, "the compared dimension: method (default) or planner")
+      ->check(CLI::IsMember({"method", "planner"}));
   compare->add_option("--metric", compare_metric,
                       "run field or dotted path (default throughput_per_min)");
 
@@ -247,7 +260,7 @@ int main(int argc, char** argv) {
                               replay_file);
     if (*scen_cmd) return run_scen_command(map_spec, scen_robots, scen_count, scen_seed, out);
     if (*replay) return run_replay_command(results_path, out, at);
-    if (*compare) return cmd_compare(results_path, compare_baseline, compare_metric);
+    if (*compare) return cmd_compare(compare_inputs, compare_baseline, compare_metric, compare_by);
   } catch (const InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -13,11 +13,11 @@ using nlohmann::json;
 namespace {
 
 json run(const std::string& method, double density, int seed, double throughput,
-         const std::string& status = "ok") {
+         const std::string& status = "ok", const std::string& planner = "pbs") {
   return {{"map", "restricted"},
           {"density", density},
           {"agents", 40},
-          {"planner", "pbs"},
+          {"planner", planner},
           {"method", method},
           {"seed", seed},
           {"status", status},
@@ -90,4 +90,37 @@ TEST_CASE("compare names what is missing", "[compare]") {
           Contains("restricted 30% M=40 pbs"));
   CHECK_THROWS_WITH(compare_methods(r, "a", "no_such_field", "r.json"),
                     Contains("no successful run has the metric 'no_such_field'"));
+}
+
+TEST_CASE("compare --by planner pools files and pairs planners per method", "[compare]") {
+  // Two files, one per planner (the planner is one key per config), two methods each.
+  const json pbs = results(json::array({run("m2m", 0.3, 1, 144), run("m2m", 0.3, 2, 146),
+                                        run("wsku", 0.3, 1, 140), run("wsku", 0.3, 2, 141)}));
+  const json ecbs = results(json::array(
+      {run("m2m", 0.3, 1, 137, "ok", "ecbs"), run("m2m", 0.3, 2, 138, "ok", "ecbs"),
+       run("wsku", 0.3, 1, 135, "ok", "ecbs"), run("wsku", 0.3, 2, 135, "ok", "ecbs")}));
+  const json pooled = pool_results({pbs, ecbs}, {"pbs.json", "ecbs.json"});
+  REQUIRE(pooled["runs"].size() == 8);
+  const auto rows = compare_methods(pooled, "pbs", "throughput_per_min", "p", CompareBy::kPlanner);
+  REQUIRE(rows.size() == 2);
+  // m2m: d = {-7, -8}, mean -7.5, sd sqrt(0.5), half-width t_{0.975,1} * 0.5 = 6.3531.
+  CHECK(rows[0].method == "m2m");
+  CHECK(rows[0].planner == "ecbs");
+  CHECK(rows[0].baseline_mean == Approx(145.0));
+  CHECK(rows[0].test.mean_diff == Approx(-7.5));
+  CHECK(rows[0].test.ci95_half == Approx(12.706204736174707 * 0.5));
+  // wsku: d = {-5, -6}: the same spread, mean -5.5.
+  CHECK(rows[1].method == "wsku");
+  CHECK(rows[1].test.mean_diff == Approx(-5.5));
+  const std::string table =
+      format_comparison(rows, "pbs", "throughput_per_min", CompareBy::kPlanner);
+  CHECK_THAT(table, Contains("throughput_per_min(planner) - throughput_per_min(pbs)"));
+  CHECK_THAT(table, Contains("| map | density | agents | method | planner | n | pbs | planner |"));
+  CHECK_THAT(table,
+             Contains("| restricted | 0.3 | 40 | m2m | ecbs | 2 | 145.00 | 137.50 | -7.50 |"));
+  // The same run in two files, and a planner absent from them.
+  CHECK_THROWS_WITH(pool_results({pbs, pbs}, {"a.json", "b.json"}),
+                    Contains("b.json") && Contains("also in a.json"));
+  CHECK_THROWS_WITH(compare_methods(pooled, "pp", "throughput_per_min", "p", CompareBy::kPlanner),
+                    Contains("baseline planner 'pp'") && Contains("pbs, ecbs"));
 }
