@@ -6,6 +6,8 @@
 # failures"): a full-horizon search that finds no plan within 50 high-level nodes gives way to a
 # windowed search (conflicts within 10 ticks; the simulation replans when the window ends).
 # Reproduce: build/bin/m2m run configs/planner_comparison_ecbs.yaml
+# Compare the planners, paired by seed per method and map (pools the three files):
+#   build/bin/m2m compare results/planners/lifelong_{pbs,ecbs,pp}.json --by planner --baseline pbs
 name: planner-comparison-ecbs
 output: results/planners/lifelong_ecbs.json
 seeds: 5

@@ -3,6 +3,8 @@
 # dimension: M2M and M2M-wSKU on the three 27x50 layouts at 30% inventory density, 40 robots,
 # 8 simulated hours, 5 seeds, every planner at its defaults (1 s of wall time per call).
 # Reproduce: build/bin/m2m run configs/planner_comparison_pp.yaml
+# Compare the planners, paired by seed per method and map (pools the three files):
+#   build/bin/m2m compare results/planners/lifelong_{pbs,ecbs,pp}.json --by planner --baseline pbs
 name: planner-comparison-pp
 output: results/planners/lifelong_pp.json
 seeds: 5
