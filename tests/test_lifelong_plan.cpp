@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <catch2/catch.hpp>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
@@ -125,4 +126,30 @@ TEST_CASE("ECBS plugin: fallback_window and fallback_after are read and range-ch
   CHECK_THROWS_WITH(
       registry.make("ecbs", YAML::Load("{fallback_after: -1}"), "cfg.yaml", "planner"),
       Catch::Contains("fallback_after"));
+}
+
+TEST_CASE("ECBS: the windowed fallback gets what is left of the call's budget",
+          "[lifelong_plan][ecbs]") {
+  // The full-horizon attempt spends its `fallback_after` nodes; the windowed search has the
+  // remaining nodes only, so the call expands at most the budget's nodes in all.
+  const Corridor c;
+  const double inf = std::numeric_limits<double>::infinity();
+  m2m::EcbsOptions options;
+  options.fallback_after = 100;
+  options.fallback_window = 6;
+  const m2m::PlanResult ample = m2m::solve_ecbs(c.problem(), {1000, inf}, options);
+  check_windowed(c, ample, 6);
+  const std::int64_t windowed = ample.nodes - 100;  // the nodes the windowed search needs
+  REQUIRE(windowed > 1);
+  const m2m::PlanResult exact = m2m::solve_ecbs(c.problem(), {100 + windowed, inf}, options);
+  check_windowed(c, exact, 6);
+  CHECK(exact.nodes == ample.nodes);
+  const m2m::PlanResult short_by_one =
+      m2m::solve_ecbs(c.problem(), {100 + windowed - 1, inf}, options);
+  CHECK_FALSE(short_by_one.success);
+  CHECK(short_by_one.nodes == 100 + windowed - 1);
+  // Nothing left after the full-horizon attempt: no windowed search at all.
+  const m2m::PlanResult none = m2m::solve_ecbs(c.problem(), {100, inf}, options);
+  CHECK_FALSE(none.success);
+  CHECK(none.nodes == 100);
 }

@@ -417,13 +417,18 @@ PlanResult solve_ecbs(const PlanningProblem& problem, const Budget& budget,
   Budget full = budget;
   if (options.fallback_after > 0)
     full.iterations = std::min(full.iterations, options.fallback_after);
+  const Stopwatch clock;
   EcbsSearch search(problem, full, options);
   PlanResult result = search.run();
   if (result.success) return result;
+  // The fallback gets what is left of the call's budget: the nodes and the time the full-horizon
+  // attempt spent are gone, so one call stays within its limits (it took up to twice its time).
+  const Budget rest{budget.iterations - result.nodes, budget.time_limit_s - clock.seconds()};
+  if (rest.iterations <= 0 || rest.time_limit_s <= 0) return result;
   EcbsOptions windowed = options;
   windowed.window = options.fallback_window;
   windowed.fallback_window = 0;
-  PlanResult fallback = solve_ecbs(problem, budget, windowed);
+  PlanResult fallback = solve_ecbs(problem, rest, windowed);
   add_search_counts(fallback, result);
   return fallback;
 }

@@ -45,7 +45,7 @@ struct EcbsOptions {
   int window = 0;
   // Failure recovery for lifelong runs: when the full-horizon search fails within its first
   // `fallback_after` high-level nodes (0: within the whole budget), search again in windowed
-  // mode with this window, on the whole budget. 0: off.
+  // mode with this window, on what is left of the budget (nodes and time). 0: off.
   int fallback_window = 0;
   std::int64_t fallback_after = 0;
 };
