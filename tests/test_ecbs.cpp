@@ -21,11 +21,13 @@ using m2m::Cell;
 
 m2m::PlanResult solve(const m2m::Grid& grid, const std::vector<Cell>& starts,
                       const std::vector<Cell>& goals, double w,
-                      std::int64_t nodes = std::numeric_limits<std::int64_t>::max()) {
+                      std::int64_t nodes = std::numeric_limits<std::int64_t>::max(),
+                      bool flex = false) {
   const m2m::DistanceTable dist(grid);
+  m2m::EcbsOptions options{w};
+  options.flex = flex;
   return m2m::solve_ecbs({&grid, &dist, starts, goals},
-                         m2m::Budget{nodes, std::numeric_limits<double>::infinity()},
-                         m2m::EcbsOptions{w});
+                         m2m::Budget{nodes, std::numeric_limits<double>::infinity()}, options);
 }
 
 void require_valid(const m2m::Grid& grid, const std::vector<Cell>& starts,
@@ -103,6 +105,34 @@ TEST_CASE("ECBS: robots queueing into a dead-end aisle with goals one behind the
   }
 }
 
+TEST_CASE("ECBS with flex distribution: a robot waits for another to leave a dead-end aisle",
+          "[ecbs]") {
+  // The aisle (column 1, rows 1-5) is closed at the bottom. Robot 1 starts at its deepest cell
+  // and leaves to the right; robot 0 comes from the left to robot 1's start and must wait five
+  // steps while robot 1 comes out (6 + 5, and 6): the lifelong pattern of a robot heading for a
+  // pickup cell that another robot is leaving. Robot 2 goes the long way round (18). Robot 0's
+  // own bound leaves it one step of slack (floor(1.2 x 6) = 7), so plain ECBS delays it a few
+  // steps per split; with flex it may take the slack the others leave (floor(1.2 x 30) - 30 = 6).
+  const m2m::Grid g =
+      m2m::test::grid_from_rows({"...........", "@.@@@@@@@@.", "@.@@@@@@@@.", "@.@@@@@@@@.",
+                                 "@.@@@@@@@@.", "@.@@@@@@@@.", "@@@@@@@@@@.", "..........."});
+  const std::vector<Cell> starts{g.at(0, 0), g.at(5, 1), g.at(7, 0)};
+  const std::vector<Cell> goals{g.at(5, 1), g.at(0, 2), g.at(0, 9)};
+  REQUIRE(m2m::test::optimal_soc(g, starts, goals) == 11 + 6 + 18);
+  const m2m::PlanResult plain = solve(g, starts, goals, 1.2);
+  const m2m::PlanResult flex = solve(g, starts, goals, 1.2, 100000, true);
+  for (const m2m::PlanResult* r : {&plain, &flex}) {
+    require_valid(g, starts, goals, *r);
+    const long long cost = m2m::sum_of_costs(r->paths);
+    CHECK(cost >= 35);
+    CHECK(r->lower_bound <= 35);
+    CHECK(static_cast<double>(cost) <= 1.2 * static_cast<double>(r->lower_bound) + 1e-9);
+  }
+  // Plain ECBS splits robot 0's delay over eight nodes; flex resolves it in the root's children.
+  CHECK(plain.nodes == 9);
+  CHECK(flex.nodes == 2);
+}
+
 TEST_CASE("ECBS fails within its budget on an unsolvable instance", "[ecbs]") {
   // Two robots must pass each other in a corridor without a pocket.
   const m2m::Grid g = m2m::test::grid_from_rows({"...."});
@@ -126,10 +156,12 @@ TEST_CASE("ECBS on random tiny instances: valid, within w of its bound, optimal 
     const std::vector<Cell>&starts = instance.starts, &goals = instance.goals;
     const long long optimum = m2m::test::optimal_soc(g, starts, goals);
     INFO("instance " << k << ": " << agents << " robots, optimum " << optimum);
-    for (const double weight : {1.0, 1.5}) {
+    for (const auto& [weight, flex] : {std::pair{1.0, false}, std::pair{1.5, false},
+                                       std::pair{1.0, true}, std::pair{1.5, true}}) {
+      INFO("w " << weight << ", flex " << flex);
       // The hardest solvable instance here needs 4,606 nodes with w = 1; an unsolvable one
       // would exhaust any budget (its constraint tree is infinite).
-      const m2m::PlanResult r = solve(g, starts, goals, weight, optimum < 0 ? 100 : 20000);
+      const m2m::PlanResult r = solve(g, starts, goals, weight, optimum < 0 ? 100 : 20000, flex);
       if (optimum < 0) {
         CHECK_FALSE(r.success);
         continue;

@@ -69,6 +69,7 @@ class EcbsSearch {
       : problem_(problem),
         budget_(budget),
         w_(options.w),
+        flex_(options.flex),
         n_(static_cast<int>(problem.starts.size())),
         window_(options.window > 0 ? options.window : std::numeric_limits<int>::max()),
         low_(*problem.grid, *problem.dist),
@@ -282,9 +283,9 @@ class EcbsSearch {
         for (int j = 0; j < n_; ++j)
           if (j != a) soft_.add(j, paths_[static_cast<std::size_t>(j)]);
         ++low_level_calls_;
-        FocalPath p = low_.find_path(problem_.starts[ua], problem_.goals[ua],
-                                     constraints_of(a, id, constraint), soft_, w_, &tracker_clock_,
-                                     budget_.time_limit_s);
+        FocalPath p = low_.find_path(
+            problem_.starts[ua], problem_.goals[ua], constraints_of(a, id, constraint), soft_, w_,
+            &tracker_clock_, budget_.time_limit_s, flex_bound(child, path_cost(*paths[ua])));
         if (p.path.empty()) {
           feasible = false;
           break;
@@ -354,6 +355,19 @@ class EcbsSearch {
     }
   }
 
+  // Flex distribution (Chan et al., AAAI 2022): the low-level bound of a robot replanned in
+  // `child` (whose path in the parent costs `own`) is w x the child's lower bound minus what the
+  // other robots' paths cost, so the path may take the slack they leave, and the child still
+  // costs at most w x its lower bound. 0 (no raise) when flex is off.
+  int flex_bound(const CtNode& child, long long own) const {
+    if (!flex_) return 0;
+    const long long node_bound =
+        static_cast<long long>(std::floor(w_ * static_cast<double>(child.lb) + 1e-9));
+    const long long others = child.cost - own;
+    return static_cast<int>(
+        std::clamp<long long>(node_bound - others, 0, std::numeric_limits<int>::max()));
+  }
+
   long long bound() const {
     return static_cast<long long>(std::floor(w_ * static_cast<double>(min_lb_) + 1e-9));
   }
@@ -386,6 +400,7 @@ class EcbsSearch {
   const PlanningProblem& problem_;
   Budget budget_;
   double w_;
+  bool flex_;
   int n_, window_;
   FocalSpaceTimeSearch low_;
   ReservationTable soft_;
@@ -428,6 +443,7 @@ PlanResult solve_ecbs(const PlanningProblem& problem, const Budget& budget,
   EcbsOptions windowed = options;
   windowed.window = options.fallback_window;
   windowed.fallback_window = 0;
+  windowed.flex = true;  // docs/PLANNERS.md, "ECBS in lifelong runs"
   PlanResult fallback = solve_ecbs(problem, rest, windowed);
   add_search_counts(fallback, result);
   return fallback;

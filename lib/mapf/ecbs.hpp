@@ -14,6 +14,10 @@
 // the same w against the other robots' paths). A child with a robot that has no path is dropped.
 // Bypass: a child whose new paths have fewer conflicts, each within w x its robot's bound and
 // the node within the focal bound, replaces the node's paths instead of the split.
+// Flex distribution (Chan, Li, Gange, Harabor, Stuckey & Koenig, "Flex distribution for
+// bounded-suboptimal multi-agent path finding", AAAI 2022; EcbsOptions::flex): a replanned
+// robot's low level may use the slack the other robots' paths leave below w x the node's lower
+// bound, not only w x its own bound. The certificate (cost <= w x min LB) is unchanged.
 //
 // Conflicts and their constraints (goal holding exact: a robot rests at its goal from the end of
 // its path on):
@@ -43,9 +47,14 @@ struct EcbsOptions {
   // Windowed mode (RHCR, Li et al. AAAI 2021): only conflicts at times <= window are resolved;
   // the plan is collision-free for `window` ticks (valid_for). 0: full paths.
   int window = 0;
+  // Flex distribution (above). In lifelong rounds paths are short, so w x a robot's own bound
+  // leaves it a step or two: a robot that must wait for another to leave a dead-end aisle got
+  // there one split per step of delay, and several such pairs multiplied the nodes (windowed
+  // searches of 25,000-80,000 nodes that hit the clock). The windowed fallback turns it on.
+  bool flex = false;
   // Failure recovery for lifelong runs: when the full-horizon search fails within its first
   // `fallback_after` high-level nodes (0: within the whole budget), search again in windowed
-  // mode with this window, on what is left of the budget (nodes and time). 0: off.
+  // mode with this window and flex on, on what is left of the budget (nodes and time). 0: off.
   int fallback_window = 0;
   std::int64_t fallback_after = 0;
 };

@@ -46,7 +46,8 @@ void FocalSpaceTimeSearch::open_node(int id) {
 FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
                                           const AgentConstraints& constraints,
                                           const ReservationTable& soft, double w,
-                                          const Stopwatch* clock, double time_limit_s) {
+                                          const Stopwatch* clock, double time_limit_s,
+                                          int min_bound) {
   nodes_.clear();
   focal_.clear();
   for (auto& b : buckets_) b.clear();
@@ -117,7 +118,7 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
   };
 
   int f_min = h(start, 0);
-  bound_ = static_cast<int>(std::floor(w * f_min + 1e-9));
+  bound_ = std::max(min_bound, static_cast<int>(std::floor(w * f_min + 1e-9)));
   int open_total = 0;
   const auto add = [&](Cell c, int t, int f, int conflicts, int parent, bool finish) {
     const std::uint64_t k = key(c, t, finish);
@@ -153,7 +154,7 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
   while (open_total > 0) {
     // Raise f_min to the cheapest open f, and FOCAL's bound with it.
     while (open_count_[static_cast<std::size_t>(f_min)] == 0) ++f_min;
-    const int new_bound = static_cast<int>(std::floor(w * f_min + 1e-9));
+    const int new_bound = std::max(min_bound, static_cast<int>(std::floor(w * f_min + 1e-9)));
     for (int f = bound_ + 1; f <= new_bound && static_cast<std::size_t>(f) < buckets_.size(); ++f)
       for (const int id : buckets_[static_cast<std::size_t>(f)])
         if (!nodes_[static_cast<std::size_t>(id)].closed) push_focal(id);

@@ -6,7 +6,8 @@
 // ordered by the number of conflicts with the other robots' paths (`soft`), then f, then larger
 // t. The search pops from FOCAL, so the path found costs at most w * f_min, and f_min at that
 // moment is a lower bound on the robot's optimal cost under its constraints (returned beside it;
-// ECBS sums them into the node's lower bound).
+// ECBS sums them into the node's lower bound). `min_bound` raises FOCAL's bound to at least that
+// f (flex distribution, mapf/ecbs.hpp): the path may then cost more than w * f_min, up to it.
 //
 // Goal holding is exact: a robot rests at its goal from its finish time on, and the finish time
 // is the time of its last arrival there (by a move, or t = 0 when it starts there). The robot may
@@ -56,7 +57,8 @@ class FocalSpaceTimeSearch {
 
   FocalPath find_path(Cell start, Cell goal, const AgentConstraints& constraints,
                       const ReservationTable& soft, double w, const Stopwatch* clock = nullptr,
-                      double time_limit_s = std::numeric_limits<double>::infinity());
+                      double time_limit_s = std::numeric_limits<double>::infinity(),
+                      int min_bound = 0);
 
   std::int64_t expansions() const { return expansions_; }
 
@@ -88,7 +90,7 @@ class FocalSpaceTimeSearch {
   std::vector<std::vector<int>> vertex_times_;
   std::vector<std::vector<std::pair<Cell, int>>> edges_from_;
   std::vector<Cell> constrained_cells_;
-  int bound_ = 0;  // floor(w * f_min): FOCAL holds the open nodes with f <= bound
+  int bound_ = 0;  // max(floor(w * f_min), min_bound): FOCAL holds the open nodes with f <= it
   std::int64_t expansions_ = 0;
 };
 
