@@ -100,7 +100,11 @@ TEST_CASE("ECBS: a round unsolved within fallback_after nodes is solved with the
     // The bound certifies the relaxed (windowed) problem.
     CHECK(r.lower_bound > 0);
     CHECK(static_cast<double>(m2m::sum_of_costs(r.paths)) <= options.w * r.lower_bound);
-    if (w == 2) CHECK(r.nodes == full.nodes + 1);  // the windowed root is the plan
+    if (w == 2) {
+      CHECK(r.nodes == full.nodes + 1);  // the windowed root is the plan
+      // ... and it is the full-horizon root, reused: no low-level search after the full attempt.
+      CHECK(r.low_level_calls == full.low_level_calls);
+    }
     if (w == 6) CHECK(r.nodes > full.nodes + 1);
   }
   // A round solved at full horizon keeps its full, certified plan.

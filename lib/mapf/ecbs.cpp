@@ -43,7 +43,7 @@ struct Replanned {
 
 // A constraint-tree node stores only what it changed: one new constraint and the paths it made
 // replan (one robot's, or for kFinishBy every robot that used the goal too late; the root
-// stores every path, in EcbsSearch::root_paths_).
+// stores every path, in EcbsSearch::root_).
 struct CtNode {
   int parent = -1;
   Constraint constraint;  // agent < 0 at the root
@@ -59,14 +59,24 @@ void add_search_counts(PlanResult& result, const PlanResult& earlier) {
   result.seconds += earlier.seconds;
 }
 
+// The root's paths: one low-level path per robot against the earlier robots' paths, without
+// constraints, so the same in full-horizon and windowed mode (the windowed fallback reuses them).
+struct RootPaths {
+  std::vector<Path> paths;
+  std::vector<int> lbs;
+  bool complete = false;  // every robot has a path
+};
+
 Cell at_time(const Path& p, int t) {
   return p[static_cast<std::size_t>(std::min<int>(t, static_cast<int>(p.size()) - 1))];
 }
 
 class EcbsSearch {
  public:
-  EcbsSearch(const PlanningProblem& problem, const Budget& budget, const EcbsOptions& options)
-      : problem_(problem),
+  EcbsSearch(const PlanningProblem& problem, const Budget& budget, const EcbsOptions& options,
+             const RootPaths* reuse = nullptr)
+      : reuse_(reuse),
+        problem_(problem),
         budget_(budget),
         w_(options.w),
         flex_(options.flex),
@@ -100,6 +110,8 @@ class EcbsSearch {
     return finish();
   }
 
+  const RootPaths& root() const { return root_; }
+
  private:
   PlanResult finish() {
     result_.seconds = tracker_.seconds();
@@ -108,22 +120,29 @@ class EcbsSearch {
   }
 
   bool plan_root() {
-    root_paths_.resize(static_cast<std::size_t>(n_));
-    root_lbs_.resize(static_cast<std::size_t>(n_));
+    if (reuse_ && reuse_->complete) {
+      root_ = *reuse_;
+    } else {
+      root_.paths.resize(static_cast<std::size_t>(n_));
+      root_.lbs.resize(static_cast<std::size_t>(n_));
+      soft_.clear();
+      const AgentConstraints none;
+      for (int i = 0; i < n_; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        ++low_level_calls_;
+        FocalPath p = low_.find_path(problem_.starts[u], problem_.goals[u], none, soft_, w_,
+                                     &tracker_clock_, budget_.time_limit_s);
+        if (p.path.empty()) return false;
+        root_.paths[u] = std::move(p.path);
+        root_.lbs[u] = p.lower_bound;
+        soft_.add(i, &root_.paths[u]);
+      }
+      root_.complete = true;
+    }
     CtNode root;
-    soft_.clear();
-    const AgentConstraints none;
     for (int i = 0; i < n_; ++i) {
-      const auto u = static_cast<std::size_t>(i);
-      ++low_level_calls_;
-      FocalPath p = low_.find_path(problem_.starts[u], problem_.goals[u], none, soft_, w_,
-                                   &tracker_clock_, budget_.time_limit_s);
-      if (p.path.empty()) return false;
-      root_paths_[u] = std::move(p.path);
-      root_lbs_[u] = p.lower_bound;
-      root.cost += path_cost(root_paths_[u]);
-      root.lb += p.lower_bound;
-      soft_.add(i, &root_paths_[u]);
+      root.cost += path_cost(root_.paths[static_cast<std::size_t>(i)]);
+      root.lb += root_.lbs[static_cast<std::size_t>(i)];
     }
     nodes_.push_back(std::move(root));
     materialize(0);
@@ -146,8 +165,8 @@ class EcbsSearch {
       }
     for (std::size_t i = 0; i < paths_.size(); ++i)
       if (!paths_[i]) {
-        paths_[i] = &root_paths_[i];
-        lbs_[i] = root_lbs_[i];
+        paths_[i] = &root_.paths[i];
+        lbs_[i] = root_.lbs[i];
       }
   }
 
@@ -397,6 +416,7 @@ class EcbsSearch {
     }
   }
 
+  const RootPaths* reuse_;  // the root of an earlier search of the same problem, or null
   const PlanningProblem& problem_;
   Budget budget_;
   double w_;
@@ -407,8 +427,7 @@ class EcbsSearch {
   BudgetTracker tracker_;
   Stopwatch tracker_clock_;
   std::deque<CtNode> nodes_;  // a deque: paths_ points into nodes, which must not move
-  std::vector<Path> root_paths_;
-  std::vector<int> root_lbs_;
+  RootPaths root_;
   std::vector<const Path*> paths_;
   std::vector<int> lbs_;
   std::set<std::pair<long long, int>> open_;                    // (lb, node)
@@ -444,7 +463,9 @@ PlanResult solve_ecbs(const PlanningProblem& problem, const Budget& budget,
   windowed.window = options.fallback_window;
   windowed.fallback_window = 0;
   windowed.flex = true;  // docs/PLANNERS.md, "ECBS in lifelong runs"
-  PlanResult fallback = solve_ecbs(problem, rest, windowed);
+  // The windowed root is the full-horizon root (no constraints yet): reused, not searched again.
+  EcbsSearch windowed_search(problem, rest, windowed, &search.root());
+  PlanResult fallback = windowed_search.run();
   add_search_counts(fallback, result);
   return fallback;
 }
