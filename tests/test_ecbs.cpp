@@ -10,7 +10,9 @@
 #include "grid_fixture.hpp"
 #include "mapf/ecbs.hpp"
 #include "mapf/ecbs_planner.hpp"
+#include "mapf/focal_space_time_search.hpp"
 #include "mapf/plan_validation.hpp"
+#include "mapf/reservation_table.hpp"
 #include "tiny_mapf.hpp"
 #include "util/input_error.hpp"
 #include "util/rng.hpp"
@@ -131,6 +133,31 @@ TEST_CASE("ECBS with flex distribution: a robot waits for another to leave a dea
   // Plain ECBS splits robot 0's delay over eight nodes; flex resolves it in the root's children.
   CHECK(plain.nodes == 9);
   CHECK(flex.nodes == 2);
+}
+
+TEST_CASE("ECBS low level: conflicts after the conflict horizon are not counted", "[ecbs]") {
+  // Robot B steps into robot A's row at (0,3) at t = 3 only, where A's shortest path is then.
+  // Counting every conflict, A's focal search (w = 1.5) avoids it; with a horizon of 2 (windowed
+  // ECBS, window 2) the conflict does not count and A keeps its shortest path.
+  const m2m::Grid g = m2m::test::grid_from_rows({".....", "....."});
+  const m2m::DistanceTable dist(g);
+  const m2m::Path b{g.at(1, 3), g.at(1, 3), g.at(1, 3), g.at(0, 3), g.at(1, 3)};
+  m2m::ReservationTable soft(g.size());
+  soft.add(1, &b);
+  m2m::FocalSpaceTimeSearch low(g, dist);
+  const m2m::AgentConstraints none;
+  const double inf = std::numeric_limits<double>::infinity();
+  const m2m::FocalPath all = low.find_path(g.at(0, 0), g.at(0, 4), none, soft, 1.5);
+  const m2m::FocalPath early =
+      low.find_path(g.at(0, 0), g.at(0, 4), none, soft, 1.5, nullptr, inf, 0, 2);
+  const m2m::Path straight{g.at(0, 0), g.at(0, 1), g.at(0, 2), g.at(0, 3), g.at(0, 4)};
+  CHECK(early.path == straight);
+  REQUIRE(all.path.size() >= 5);
+  CHECK(all.path[3] != g.at(0, 3));
+  CHECK(all.path.back() == g.at(0, 4));
+  CHECK(static_cast<int>(all.path.size()) - 1 <= 6);  // within w x 4
+  CHECK(all.lower_bound == 4);
+  CHECK(early.lower_bound == 4);
 }
 
 TEST_CASE("ECBS fails within its budget on an unsolvable instance", "[ecbs]") {

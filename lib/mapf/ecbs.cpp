@@ -304,7 +304,8 @@ class EcbsSearch {
         ++low_level_calls_;
         FocalPath p = low_.find_path(
             problem_.starts[ua], problem_.goals[ua], constraints_of(a, id, constraint), soft_, w_,
-            &tracker_clock_, budget_.time_limit_s, flex_bound(child, path_cost(*paths[ua])));
+            &tracker_clock_, budget_.time_limit_s, flex_bound(child, path_cost(*paths[ua])),
+            window_);  // in windowed mode, conflicts after the window do not count
         if (p.path.empty()) {
           feasible = false;
           break;

@@ -47,7 +47,7 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
                                           const AgentConstraints& constraints,
                                           const ReservationTable& soft, double w,
                                           const Stopwatch* clock, double time_limit_s,
-                                          int min_bound) {
+                                          int min_bound, int conflict_horizon) {
   nodes_.clear();
   focal_.clear();
   for (auto& b : buckets_) b.clear();
@@ -113,8 +113,9 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
   };
   // Conflicts of finishing at `goal` at t: another robot there later.
   const auto finish_conflicts = [&](int t) {
-    return soft.empty() ? 0
-                        : (soft.last_occupied(goal, ReservationTable::kForever - 1) > t ? 1 : 0);
+    return soft.empty() || t > conflict_horizon
+               ? 0
+               : (soft.last_occupied(goal, ReservationTable::kForever - 1) > t ? 1 : 0);
   };
 
   int f_min = h(start, 0);
@@ -193,7 +194,7 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
       const Cell c = i < k ? nb[static_cast<std::size_t>(i)] : cell;  // i == k: wait
       if (!allowed(cell, c, t) || nt + dist_(c, goal) > finish_by) continue;
       int nc = conflicts;
-      if (!soft.empty()) {
+      if (!soft.empty() && nt <= conflict_horizon) {
         nc += soft.vertex_count(c, nt);
         if (c != cell) nc += soft.edge_count(cell, c, t);
       }

@@ -8,6 +8,7 @@
 // moment is a lower bound on the robot's optimal cost under its constraints (returned beside it;
 // ECBS sums them into the node's lower bound). `min_bound` raises FOCAL's bound to at least that
 // f (flex distribution, mapf/ecbs.hpp): the path may then cost more than w * f_min, up to it.
+// Conflicts after `conflict_horizon` are not counted (windowed ECBS: they do not matter there).
 //
 // Goal holding is exact: a robot rests at its goal from its finish time on, and the finish time
 // is the time of its last arrival there (by a move, or t = 0 when it starts there). The robot may
@@ -58,7 +59,8 @@ class FocalSpaceTimeSearch {
   FocalPath find_path(Cell start, Cell goal, const AgentConstraints& constraints,
                       const ReservationTable& soft, double w, const Stopwatch* clock = nullptr,
                       double time_limit_s = std::numeric_limits<double>::infinity(),
-                      int min_bound = 0);
+                      int min_bound = 0,
+                      int conflict_horizon = std::numeric_limits<int>::max());
 
   std::int64_t expansions() const { return expansions_; }
 
