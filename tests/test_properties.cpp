@@ -230,3 +230,21 @@ TEST_CASE("Lifelong invariants hold with the pibt planner for every registered a
     }
   }
 }
+
+TEST_CASE("Lifelong invariants hold with ecbs and its windowed fallback",
+          "[sim][properties][ecbs]") {
+  // ecbs with its lifelong fallback (as configs/planner_comparison_ecbs.yaml sets it) and a node
+  // budget instead of the clock: the full-horizon search gives up after 10 nodes in many rounds,
+  // so the windowed fallback (flex distribution, conflicts up to the window, the reused root)
+  // plans them; 40 robots on the three 27x50 layouts at 30%.
+  const YAML::Node params = YAML::Load(
+      "{budget: {iterations: 300, time_limit_s: .inf}, fallback_window: 10, fallback_after: 10}");
+  for (const std::string map : {"restricted", "open_top", "open"}) {
+    DYNAMIC_SECTION("m2m + ecbs on " << map) {
+      const Outcome o = run_observed("m2m", Case{map, 0.3, 40, 1, 300}, params, "ecbs");
+      CHECK(o.metrics.collisions == 0);
+      CHECK(o.metrics.tasks_completed > 0);
+      CHECK(o.metrics.windowed_plans > 0);
+    }
+  }
+}
