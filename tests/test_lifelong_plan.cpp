@@ -148,6 +148,7 @@ TEST_CASE("ECBS: the windowed fallback gets what is left of the call's budget",
   const m2m::PlanResult exact = m2m::solve_ecbs(c.problem(), {100 + windowed, inf}, options);
   check_windowed(c, exact, 6);
   CHECK(exact.nodes == ample.nodes);
+  CHECK(exact.paths == ample.paths);  // an iteration budget: the same plan every time
   const m2m::PlanResult short_by_one =
       m2m::solve_ecbs(c.problem(), {100 + windowed - 1, inf}, options);
   CHECK_FALSE(short_by_one.success);
