@@ -3,8 +3,10 @@
 # dimension: M2M and M2M-wSKU on the three 27x50 layouts at 30% inventory density, 40 robots,
 # 8 simulated hours, 5 seeds, every planner at its defaults (1 s of wall time per call), except
 # ECBS's lifelong failure recovery, which is off by default (docs/PLANNERS.md, "Lifelong
-# failures"): a full-horizon search that finds no plan within 50 high-level nodes gives way to a
+# failures"): a full-horizon search that finds no plan within 10 high-level nodes gives way to a
 # windowed search (conflicts within 10 ticks; the simulation replans when the window ends).
+# fallback_after 10 rather than 50: measured in results/planners/lifelong.md, "ECBS in lifelong
+# runs, session 7".
 # Reproduce: build/bin/m2m run configs/planner_comparison_ecbs.yaml
 name: planner-comparison-ecbs
 output: results/planners/lifelong_ecbs.json
@@ -15,5 +17,5 @@ sweep:
   density: [0.3]
   agents: [40]
   method: [m2m, m2m-wsku]
-planner: {name: ecbs, fallback_window: 10, fallback_after: 50}
+planner: {name: ecbs, fallback_window: 10, fallback_after: 10}
 tasks: {release_per_tick: 4, max_active: 120, skus: 30}
