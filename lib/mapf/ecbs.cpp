@@ -43,7 +43,7 @@ struct Replanned {
 
 // A constraint-tree node stores only what it changed: one new constraint and the paths it made
 // replan (one robot's, or for kFinishBy every robot that used the goal too late; the root
-// stores every path, in EcbsSearch::root_paths_).
+// stores every path, in EcbsSearch::root_).
 struct CtNode {
   int parent = -1;
   Constraint constraint;  // agent < 0 at the root
@@ -59,16 +59,27 @@ void add_search_counts(PlanResult& result, const PlanResult& earlier) {
   result.seconds += earlier.seconds;
 }
 
+// The root's paths: one low-level path per robot against the earlier robots' paths, without
+// constraints, so the same in full-horizon and windowed mode (the windowed fallback reuses them).
+struct RootPaths {
+  std::vector<Path> paths;
+  std::vector<int> lbs;
+  bool complete = false;  // every robot has a path
+};
+
 Cell at_time(const Path& p, int t) {
   return p[static_cast<std::size_t>(std::min<int>(t, static_cast<int>(p.size()) - 1))];
 }
 
 class EcbsSearch {
  public:
-  EcbsSearch(const PlanningProblem& problem, const Budget& budget, const EcbsOptions& options)
-      : problem_(problem),
+  EcbsSearch(const PlanningProblem& problem, const Budget& budget, const EcbsOptions& options,
+             const RootPaths* reuse = nullptr)
+      : reuse_(reuse),
+        problem_(problem),
         budget_(budget),
         w_(options.w),
+        flex_(options.flex),
         n_(static_cast<int>(problem.starts.size())),
         window_(options.window > 0 ? options.window : std::numeric_limits<int>::max()),
         low_(*problem.grid, *problem.dist),
@@ -99,6 +110,8 @@ class EcbsSearch {
     return finish();
   }
 
+  const RootPaths& root() const { return root_; }
+
  private:
   PlanResult finish() {
     result_.seconds = tracker_.seconds();
@@ -107,22 +120,29 @@ class EcbsSearch {
   }
 
   bool plan_root() {
-    root_paths_.resize(static_cast<std::size_t>(n_));
-    root_lbs_.resize(static_cast<std::size_t>(n_));
+    if (reuse_ && reuse_->complete) {
+      root_ = *reuse_;
+    } else {
+      root_.paths.resize(static_cast<std::size_t>(n_));
+      root_.lbs.resize(static_cast<std::size_t>(n_));
+      soft_.clear();
+      const AgentConstraints none;
+      for (int i = 0; i < n_; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        ++low_level_calls_;
+        FocalPath p = low_.find_path(problem_.starts[u], problem_.goals[u], none, soft_, w_,
+                                     &tracker_clock_, budget_.time_limit_s);
+        if (p.path.empty()) return false;
+        root_.paths[u] = std::move(p.path);
+        root_.lbs[u] = p.lower_bound;
+        soft_.add(i, &root_.paths[u]);
+      }
+      root_.complete = true;
+    }
     CtNode root;
-    soft_.clear();
-    const AgentConstraints none;
     for (int i = 0; i < n_; ++i) {
-      const auto u = static_cast<std::size_t>(i);
-      ++low_level_calls_;
-      FocalPath p = low_.find_path(problem_.starts[u], problem_.goals[u], none, soft_, w_,
-                                   &tracker_clock_, budget_.time_limit_s);
-      if (p.path.empty()) return false;
-      root_paths_[u] = std::move(p.path);
-      root_lbs_[u] = p.lower_bound;
-      root.cost += path_cost(root_paths_[u]);
-      root.lb += p.lower_bound;
-      soft_.add(i, &root_paths_[u]);
+      root.cost += path_cost(root_.paths[static_cast<std::size_t>(i)]);
+      root.lb += root_.lbs[static_cast<std::size_t>(i)];
     }
     nodes_.push_back(std::move(root));
     materialize(0);
@@ -145,8 +165,8 @@ class EcbsSearch {
       }
     for (std::size_t i = 0; i < paths_.size(); ++i)
       if (!paths_[i]) {
-        paths_[i] = &root_paths_[i];
-        lbs_[i] = root_lbs_[i];
+        paths_[i] = &root_.paths[i];
+        lbs_[i] = root_.lbs[i];
       }
   }
 
@@ -282,9 +302,10 @@ class EcbsSearch {
         for (int j = 0; j < n_; ++j)
           if (j != a) soft_.add(j, paths_[static_cast<std::size_t>(j)]);
         ++low_level_calls_;
-        FocalPath p = low_.find_path(problem_.starts[ua], problem_.goals[ua],
-                                     constraints_of(a, id, constraint), soft_, w_, &tracker_clock_,
-                                     budget_.time_limit_s);
+        FocalPath p = low_.find_path(
+            problem_.starts[ua], problem_.goals[ua], constraints_of(a, id, constraint), soft_, w_,
+            &tracker_clock_, budget_.time_limit_s, flex_bound(child, path_cost(*paths[ua])),
+            window_);  // in windowed mode, conflicts after the window do not count
         if (p.path.empty()) {
           feasible = false;
           break;
@@ -354,6 +375,19 @@ class EcbsSearch {
     }
   }
 
+  // Flex distribution (Chan et al., AAAI 2022): the low-level bound of a robot replanned in
+  // `child` (whose path in the parent costs `own`) is w x the child's lower bound minus what the
+  // other robots' paths cost, so the path may take the slack they leave, and the child still
+  // costs at most w x its lower bound. 0 (no raise) when flex is off.
+  int flex_bound(const CtNode& child, long long own) const {
+    if (!flex_) return 0;
+    const long long node_bound =
+        static_cast<long long>(std::floor(w_ * static_cast<double>(child.lb) + 1e-9));
+    const long long others = child.cost - own;
+    return static_cast<int>(
+        std::clamp<long long>(node_bound - others, 0, std::numeric_limits<int>::max()));
+  }
+
   long long bound() const {
     return static_cast<long long>(std::floor(w_ * static_cast<double>(min_lb_) + 1e-9));
   }
@@ -383,17 +417,18 @@ class EcbsSearch {
     }
   }
 
+  const RootPaths* reuse_;  // the root of an earlier search of the same problem, or null
   const PlanningProblem& problem_;
   Budget budget_;
   double w_;
+  bool flex_;
   int n_, window_;
   FocalSpaceTimeSearch low_;
   ReservationTable soft_;
   BudgetTracker tracker_;
   Stopwatch tracker_clock_;
   std::deque<CtNode> nodes_;  // a deque: paths_ points into nodes, which must not move
-  std::vector<Path> root_paths_;
-  std::vector<int> root_lbs_;
+  RootPaths root_;
   std::vector<const Path*> paths_;
   std::vector<int> lbs_;
   std::set<std::pair<long long, int>> open_;                    // (lb, node)
@@ -417,13 +452,21 @@ PlanResult solve_ecbs(const PlanningProblem& problem, const Budget& budget,
   Budget full = budget;
   if (options.fallback_after > 0)
     full.iterations = std::min(full.iterations, options.fallback_after);
+  const Stopwatch clock;
   EcbsSearch search(problem, full, options);
   PlanResult result = search.run();
   if (result.success) return result;
+  // The fallback gets what is left of the call's budget: the nodes and the time the full-horizon
+  // attempt spent are gone, so one call stays within its limits (it took up to twice its time).
+  const Budget rest{budget.iterations - result.nodes, budget.time_limit_s - clock.seconds()};
+  if (rest.iterations <= 0 || rest.time_limit_s <= 0) return result;
   EcbsOptions windowed = options;
   windowed.window = options.fallback_window;
   windowed.fallback_window = 0;
-  PlanResult fallback = solve_ecbs(problem, budget, windowed);
+  windowed.flex = true;  // docs/PLANNERS.md, "ECBS in lifelong runs"
+  // The windowed root is the full-horizon root (no constraints yet): reused, not searched again.
+  EcbsSearch windowed_search(problem, rest, windowed, &search.root());
+  PlanResult fallback = windowed_search.run();
   add_search_counts(fallback, result);
   return fallback;
 }

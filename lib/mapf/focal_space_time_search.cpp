@@ -46,7 +46,8 @@ void FocalSpaceTimeSearch::open_node(int id) {
 FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
                                           const AgentConstraints& constraints,
                                           const ReservationTable& soft, double w,
-                                          const Stopwatch* clock, double time_limit_s) {
+                                          const Stopwatch* clock, double time_limit_s,
+                                          int min_bound, int conflict_horizon) {
   nodes_.clear();
   focal_.clear();
   for (auto& b : buckets_) b.clear();
@@ -112,12 +113,13 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
   };
   // Conflicts of finishing at `goal` at t: another robot there later.
   const auto finish_conflicts = [&](int t) {
-    return soft.empty() ? 0
-                        : (soft.last_occupied(goal, ReservationTable::kForever - 1) > t ? 1 : 0);
+    return soft.empty() || t > conflict_horizon
+               ? 0
+               : (soft.last_occupied(goal, ReservationTable::kForever - 1) > t ? 1 : 0);
   };
 
   int f_min = h(start, 0);
-  bound_ = static_cast<int>(std::floor(w * f_min + 1e-9));
+  bound_ = std::max(min_bound, static_cast<int>(std::floor(w * f_min + 1e-9)));
   int open_total = 0;
   const auto add = [&](Cell c, int t, int f, int conflicts, int parent, bool finish) {
     const std::uint64_t k = key(c, t, finish);
@@ -153,7 +155,7 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
   while (open_total > 0) {
     // Raise f_min to the cheapest open f, and FOCAL's bound with it.
     while (open_count_[static_cast<std::size_t>(f_min)] == 0) ++f_min;
-    const int new_bound = static_cast<int>(std::floor(w * f_min + 1e-9));
+    const int new_bound = std::max(min_bound, static_cast<int>(std::floor(w * f_min + 1e-9)));
     for (int f = bound_ + 1; f <= new_bound && static_cast<std::size_t>(f) < buckets_.size(); ++f)
       for (const int id : buckets_[static_cast<std::size_t>(f)])
         if (!nodes_[static_cast<std::size_t>(id)].closed) push_focal(id);
@@ -192,7 +194,7 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
       const Cell c = i < k ? nb[static_cast<std::size_t>(i)] : cell;  // i == k: wait
       if (!allowed(cell, c, t) || nt + dist_(c, goal) > finish_by) continue;
       int nc = conflicts;
-      if (!soft.empty()) {
+      if (!soft.empty() && nt <= conflict_horizon) {
         nc += soft.vertex_count(c, nt);
         if (c != cell) nc += soft.edge_count(cell, c, t);
       }
