@@ -275,10 +275,7 @@ PlanResult solve_pbs(const PlanningProblem& problem, const Budget& budget,
     } else if (exhausted_restarts++ >= options.restarts) {
       break;
     }
-    for (std::size_t i = order.size(); i > 1; --i)
-      std::swap(
-          order[i - 1],
-          order[static_cast<std::size_t>(uniform_int(rng, 0, static_cast<std::int64_t>(i) - 1))]);
+    shuffle(order, rng);
     result = search.run(order, cap);
   }
   return result;

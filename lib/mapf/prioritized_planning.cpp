@@ -9,18 +9,6 @@
 
 namespace m2m {
 
-namespace {
-
-// Fisher-Yates with the project's portable uniform_int (same seed, same order everywhere).
-void shuffle_order(std::vector<int>& order, Rng& rng) {
-  for (std::size_t i = order.size(); i > 1; --i)
-    std::swap(
-        order[i - 1],
-        order[static_cast<std::size_t>(uniform_int(rng, 0, static_cast<std::int64_t>(i) - 1))]);
-}
-
-}  // namespace
-
 PrioritizedPlan plan_prioritized(const PlanningProblem& problem, std::vector<int> order,
                                  const Budget& budget, const PrioritizedOptions& options) {
   const Stopwatch clock;
@@ -79,7 +67,7 @@ PrioritizedPlan plan_prioritized(const PlanningProblem& problem, std::vector<int
         clock.seconds() >= budget.time_limit_s)
       break;
     if (options.restart == RestartRule::kShuffle) {
-      shuffle_order(order, *options.rng);
+      shuffle(order, *options.rng);
     } else {  // the robot that failed goes first next time
       order.erase(std::find(order.begin(), order.end(), stuck));
       order.insert(order.begin(), stuck);

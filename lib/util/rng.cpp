@@ -1,5 +1,7 @@
 #include "util/rng.hpp"
 
+#include <utility>
+
 namespace m2m {
 
 std::int64_t uniform_int(Rng& rng, std::int64_t lo, std::int64_t hi) {
@@ -11,6 +13,12 @@ std::int64_t uniform_int(Rng& rng, std::int64_t lo, std::int64_t hi) {
     x = rng();
   } while (x >= limit);
   return lo + static_cast<std::int64_t>(x % span);
+}
+
+void shuffle(std::vector<int>& v, Rng& rng) {
+  for (std::size_t i = v.size(); i > 1; --i)
+    std::swap(v[i - 1],
+              v[static_cast<std::size_t>(uniform_int(rng, 0, static_cast<std::int64_t>(i) - 1))]);
 }
 
 double uniform_real(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }

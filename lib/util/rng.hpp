@@ -5,6 +5,7 @@
 // same stream with every standard library.
 #include <cstdint>
 #include <random>
+#include <vector>
 
 namespace m2m {
 
@@ -12,6 +13,9 @@ using Rng = std::mt19937_64;
 
 // Uniform integer in [lo, hi] (inclusive), unbiased by rejection.
 std::int64_t uniform_int(Rng& rng, std::int64_t lo, std::int64_t hi);
+
+// A uniformly random permutation of `v` in place (Fisher-Yates, back to front).
+void shuffle(std::vector<int>& v, Rng& rng);
 
 // Uniform double in [0, 1).
 double uniform_real(Rng& rng);
