@@ -8,6 +8,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "results.hpp"
 #include "util/input_error.hpp"
 
 namespace m2m {
@@ -143,9 +144,7 @@ nlohmann::json pool_results(const std::vector<nlohmann::json>& files,
   std::map<std::string, std::size_t> first_file;  // run identity -> file index
   for (std::size_t i = 0; i < files.size(); ++i)
     for (const auto& r : files[i].at("runs")) {
-      const std::string id = r.at("map").get<std::string>() + "|" + r.at("density").dump() + "|" +
-                             r.at("agents").dump() + "|" + r.at("method").get<std::string>() + "|" +
-                             r.value("planner", "") + "|" + r.at("seed").dump();
+      const std::string id = run_key(r) + "|" + r.value("planner", "");
       const auto [it, fresh] = first_file.emplace(id, i);
       if (!fresh)
         throw_input_error(names[i], 0,
