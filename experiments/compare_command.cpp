@@ -138,11 +138,32 @@ std::vector<ComparisonRow> compare_methods(const nlohmann::json& results,
   return rows;
 }
 
+namespace {
+
+// The file's config.<key>, or nullptr where the file has none.
+const nlohmann::json* config_value(const nlohmann::json& file, const char* key) {
+  const auto config = file.find("config");
+  if (config == file.end() || !config->is_object()) return nullptr;
+  const auto value = config->find(key);
+  return value == config->end() ? nullptr : &*value;
+}
+
+}  // namespace
+
 nlohmann::json pool_results(const std::vector<nlohmann::json>& files,
                             const std::vector<std::string>& names) {
   nlohmann::json pooled = {{"runs", nlohmann::json::array()}};
   std::map<std::string, std::size_t> first_file;  // run identity -> file index
-  for (std::size_t i = 0; i < files.size(); ++i)
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    for (const char* key : {"ticks", "tasks"}) {
+      const nlohmann::json* here = config_value(files[i], key);
+      const nlohmann::json* first = config_value(files[0], key);
+      if (here && first && *here != *first)
+        throw_input_error(names[i], 0,
+                          std::string("config.") + key + " is " + here->dump() + " but " +
+                              first->dump() + " in " + names[0] +
+                              "; a seed pairs runs only of the same instance");
+    }
     for (const auto& r : files[i].at("runs")) {
       const std::string id = run_key(r) + "|" + r.value("planner", "");
       const auto [it, fresh] = first_file.emplace(id, i);
@@ -153,6 +174,7 @@ nlohmann::json pool_results(const std::vector<nlohmann::json>& files,
                               names[it->second] + "; compare pools files of different runs");
       pooled["runs"].push_back(r);
     }
+  }
   return pooled;
 }
 

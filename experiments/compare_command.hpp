@@ -44,6 +44,8 @@ std::vector<ComparisonRow> compare_methods(const nlohmann::json& results,
                                            CompareBy by = CompareBy::kMethod);
 
 // The runs of several results files as one results document; `names` name them in errors.
+// Throws InputError if a run is in two files, or if two files ran different instances: a seed
+// pairs runs only under the same run length (`ticks`) and task stream (`tasks`).
 nlohmann::json pool_results(const std::vector<nlohmann::json>& files,
                             const std::vector<std::string>& names);
 

@@ -124,3 +124,24 @@ TEST_CASE("compare --by planner pools files and pairs planners per method", "[co
   CHECK_THROWS_WITH(compare_methods(pooled, "pp", "throughput_per_min", "p", CompareBy::kPlanner),
                     Contains("baseline planner 'pp'") && Contains("pbs, ecbs"));
 }
+
+TEST_CASE("compare pools only files of the same run length and task stream", "[compare]") {
+  // A 2,000-tick file and a 28,800-tick file share seeds, but not instances.
+  json short_run = results(json::array({run("m2m", 0.3, 1, 142), run("m2m", 0.3, 2, 143)}));
+  json long_run = results(json::array({run("slow", 0.3, 1, 145), run("slow", 0.3, 2, 144)}));
+  const json tasks = {{"max_active", 120}, {"release_per_tick", 4}, {"skus", 30}};
+  short_run["config"] = {{"ticks", 2000}, {"tasks", tasks}};
+  long_run["config"] = {{"ticks", 28800}, {"tasks", tasks}};
+  CHECK_THROWS_WITH(pool_results({short_run, long_run}, {"short.json", "long.json"}),
+                    Contains("long.json") && Contains("config.ticks is 28800 but 2000 in short.json"));
+  long_run["config"]["ticks"] = 2000;
+  long_run["config"]["tasks"]["release_per_tick"] = 2;
+  CHECK_THROWS_WITH(pool_results({short_run, long_run}, {"short.json", "long.json"}),
+                    Contains("config.tasks is") && Contains("in short.json"));
+  long_run["config"]["tasks"] = tasks;
+  const json pooled = pool_results({short_run, long_run}, {"short.json", "long.json"});
+  const auto rows = compare_methods(pooled, "m2m", "throughput_per_min", "p");
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0].method == "slow");
+  CHECK(rows[0].test.mean_diff == Approx(2.0));  // d = {3, 1}
+}
