@@ -1,5 +1,6 @@
 #include "regression_check.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -70,25 +71,33 @@ CheckReport check_against_baseline(const nlohmann::json& results, const nlohmann
 nlohmann::json merge_results(const std::vector<nlohmann::json>& parts,
                              const std::vector<std::string>& names) {
   if (parts.empty()) throw InputError("merge: no input files");
-  // Parts of one sweep (shards), or sweeps that differ only in their seeds (a sweep run seed by
-  // seed): the merged config lists the union of the seeds, ascending.
-  const auto without_seeds = [](nlohmann::json c) {
-    c.erase("seeds");
-    return c;
-  };
+  // Parts of one sweep (shards), or sweeps of equal settings that differ in their extent (a
+  // sweep run seed by seed, or condition by condition): the merged config lists the union of the
+  // seeds, ascending, and of each sweep list and method variant, in first-seen order.
   nlohmann::json config = parts.front()["config"];
-  const nlohmann::json common = without_seeds(config);
   std::set<std::uint64_t> seeds;
   nlohmann::json runs = nlohmann::json::array();
   std::set<std::string> seen;
   for (std::size_t i = 0; i < parts.size(); ++i) {
-    if (without_seeds(parts[i]["config"]) != common)
+    const nlohmann::json& part = parts[i]["config"];
+    const std::string differs = differing_setting(config, part);
+    if (!differs.empty())
       throw_input_error(names[i], 0,
-                        "its config differs from that of " + names.front() +
-                            " in more than its seeds: only parts of one sweep, or sweeps that "
-                            "differ only in their seeds, can be merged");
-    for (const auto& s : parts[i]["config"].value("seeds", nlohmann::json::array()))
-      seeds.insert(s.get<std::uint64_t>());
+                        "its config differs from that of " + names.front() + " in '" + differs +
+                            "': only parts of one sweep, or sweeps that differ only in their "
+                            "extent (seeds, sweep lists, method variants), can be merged");
+    // value() returns copies: named, so that the loops do not iterate destroyed temporaries.
+    const nlohmann::json part_seeds = part.value("seeds", nlohmann::json::array());
+    const nlohmann::json part_sweep = part.value("sweep", nlohmann::json::object());
+    const nlohmann::json part_methods = part.value("methods", nlohmann::json::object());
+    for (const auto& s : part_seeds) seeds.insert(s.get<std::uint64_t>());
+    for (const auto& [axis, values] : part_sweep.items())
+      for (const auto& v : values) {
+        nlohmann::json& list = config["sweep"][axis];
+        if (std::find(list.begin(), list.end(), v) == list.end()) list.push_back(v);
+      }
+    for (const auto& [method, params] : part_methods.items())
+      if (!config["methods"].contains(method)) config["methods"][method] = params;
     for (const auto& r : parts[i]["runs"])
       if (seen.insert(run_key(r)).second) runs.push_back(r);
   }

@@ -15,8 +15,9 @@ struct CheckReport {
 CheckReport check_against_baseline(const nlohmann::json& results, const nlohmann::json& baseline,
                                    double tolerance);
 
-// Joins result parts (shards) into one document: runs in the order of the first part's config
-// sweep, duplicates (same key) once; the parts must share one config.
+// Joins result parts into one document: shards of one sweep, or sweeps of equal settings
+// (differing_setting) whose extent differs. Runs follow the merged sweep order, duplicates (same
+// key) once, the first part's copy.
 nlohmann::json merge_results(const std::vector<nlohmann::json>& parts,
                              const std::vector<std::string>& names);
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "statistics.hpp"
@@ -96,6 +97,23 @@ nlohmann::json run_entry(const RunSpec& spec, const std::string& planner, const 
                                                      : 0.0;
   if (!error.empty()) j["error"] = error;
   return j;
+}
+
+std::string differing_setting(const nlohmann::json& previous, const nlohmann::json& current) {
+  // distance_cache_mb bounds memory only: distances are exact whatever it is.
+  static const std::set<std::string> extent{"name",  "output",  "paper",  "seeds",
+                                            "sweep", "methods", "record", "distance_cache_mb"};
+  for (const auto& [key, value] : current.items()) {
+    if (extent.count(key)) continue;
+    if (!previous.contains(key) || previous[key] != value) return key;
+  }
+  for (const auto& [key, value] : previous.items())
+    if (!extent.count(key) && !current.contains(key)) return key;
+  if (previous.contains("methods") && current.contains("methods"))
+    for (const auto& [method, params] : current["methods"].items())
+      if (previous["methods"].contains(method) && previous["methods"][method] != params)
+        return "methods." + method;
+  return "";
 }
 
 std::string run_key(const nlohmann::json& run) {

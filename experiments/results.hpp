@@ -39,6 +39,13 @@ nlohmann::json read_results(const std::string& path);
 // Writes `doc` to `path` atomically.
 void write_json_atomic(const std::string& path, const nlohmann::json& doc);
 
+// The first setting in which two resolved configs differ, among those that decide a run's
+// outcome, or "": everything but a sweep's extent (seeds, sweep lists, which method variants it
+// defines), its name, output, recording and the paper's reference numbers; a method's parameters
+// count where both configs define the method. `--resume` and `m2m merge` accept only files of
+// equal settings.
+std::string differing_setting(const nlohmann::json& previous, const nlohmann::json& current);
+
 // The run's identity across files: "map|density|agents|method|seed".
 std::string run_key(const nlohmann::json& run);
 

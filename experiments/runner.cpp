@@ -50,26 +50,6 @@ std::string format_seconds(double s) {
   return buf;
 }
 
-// The first setting that differs between the results file's config and this sweep's, among those
-// that decide a run's outcome (everything but the sweep's extent, its name, output and the
-// paper's reference numbers; a method's parameters only where both have the method), or "".
-std::string differing_setting(const nlohmann::json& previous, const nlohmann::json& current) {
-  // distance_cache_mb bounds memory only: distances are exact whatever it is.
-  static const std::set<std::string> extent{"name",  "output",  "paper",  "seeds",
-                                            "sweep", "methods", "record", "distance_cache_mb"};
-  for (const auto& [key, value] : current.items()) {
-    if (extent.count(key)) continue;
-    if (!previous.contains(key) || previous[key] != value) return key;
-  }
-  for (const auto& [key, value] : previous.items())
-    if (!extent.count(key) && !current.contains(key)) return key;
-  if (previous.contains("methods") && current.contains("methods"))
-    for (const auto& [method, params] : current["methods"].items())
-      if (previous["methods"].contains(method) && previous["methods"][method] != params)
-        return "methods." + method;
-  return "";
-}
-
 nlohmann::json replay_meta(const RunSpec& spec, const ExperimentConfig& config) {
   return {{"kind", "lifelong"},    {"map", spec.map},       {"density", spec.density},
           {"agents", spec.agents}, {"method", spec.method}, {"planner", config.planner},

@@ -115,7 +115,51 @@ TEST_CASE("Sweeps that differ only in their seeds merge to the sweep over all of
   names.push_back(p);
   CHECK_THROWS_WITH(merge_results(parts, names),
                     Catch::Matchers::Contains("longer.json") &&
-                        Catch::Matchers::Contains("in more than its seeds"));
+                        Catch::Matchers::Contains("differs from that of") &&
+                        Catch::Matchers::Contains("in 'ticks'"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("Sweeps that differ in their conditions and variants merge to the sweep over all of them",
+          "[runner]") {
+  // One density per part, and the second part alone defines a variant: the union is the sweep
+  // over both densities and both methods, in the order the parts list them.
+  const char* both =
+      "name: runner-test\nseeds: [1, 2]\nticks: 150\n"
+      "sweep: {map: [restricted], density: [0.3, 0.6], agents: [12], method: [nearest, "
+      "m2m@beta1]}\nmethods: {m2m@beta1: {beta: 1}}\n";
+  const char* low =
+      "name: runner-test\nseeds: [1, 2]\nticks: 150\n"
+      "sweep: {map: [restricted], density: [0.3], agents: [12], method: [nearest]}\n";
+  const char* high =
+      "name: runner-test\nseeds: [2, 1]\nticks: 150\n"
+      "sweep: {map: [restricted], density: [0.6], agents: [12], method: [nearest, m2m@beta1]}\n"
+      "methods: {m2m@beta1: {beta: 1}}\n";
+  const fs::path d = temp_dir("condition_merge");
+  const SweepOutcome full = sweep(config(both), (d / "full.json").string(), 1);
+  const SweepOutcome a = sweep(config(low), (d / "low.json").string(), 1);
+  const SweepOutcome b = sweep(config(high), (d / "high.json").string(), 1);
+  REQUIRE(full.runs_done == 8);
+  const nlohmann::json merged =
+      merge_results({a.document, b.document}, {"low.json", "high.json"});
+  REQUIRE(merged["runs"].size() == 6);  // density 0.3 x m2m@beta1 was in neither part
+  CHECK(merged["config"]["sweep"]["density"] == nlohmann::json::array({0.3, 0.6}));
+  CHECK(merged["config"]["sweep"]["method"] == nlohmann::json::array({"nearest", "m2m@beta1"}));
+  CHECK(merged["config"]["seeds"] == nlohmann::json::array({1, 2}));
+  // Every merged run is the full sweep's run of the same key, and in the full sweep's order.
+  const nlohmann::json full_runs = without_timings(full.document)["runs"];
+  std::vector<nlohmann::json> expected;
+  for (const auto& r : full_runs)
+    if (!(r["density"] == 0.3 && r["method"] == "m2m@beta1")) expected.push_back(r);
+  CHECK(without_timings(merged)["runs"] == nlohmann::json(expected));
+  CHECK(merged["config"]["methods"]["m2m@beta1"] == full.document["config"]["methods"]["m2m@beta1"]);
+  // A variant defined differently in two parts refuses.
+  std::string other = high;
+  other.replace(other.find("beta: 1"), 7, "beta: 2");
+  const SweepOutcome c = sweep(config(other), (d / "other.json").string(), 1);
+  CHECK_THROWS_WITH(merge_results({b.document, c.document}, {"high.json", "other.json"}),
+                    Catch::Matchers::Contains("other.json") &&
+                        Catch::Matchers::Contains("in 'methods.m2m@beta1'"));
   fs::remove_all(d);
 }
 
