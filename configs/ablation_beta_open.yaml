@@ -3,7 +3,7 @@
 # SIPP; the restricted twin is ablation_beta_restricted.yaml, m2m's own beta runs on open are in
 # results/ablation/open.json (configs/ablation_open.yaml). lns-pbs at beta 3 is run again here
 # (it is also in open.json) so that every variant pairs with its beta = 3 baseline in one file.
-# Run seed by seed:
+# Run in session 8 (results/ablation/beta_open.{json,md}), seed by seed:
 #   for s in 1 2 3 4 5; do sed "s/^seeds: 5/seeds: [$s]/" configs/ablation_beta_open.yaml > /tmp/bo_$s.yaml
 #     build/bin/m2m run /tmp/bo_$s.yaml -o /tmp/bo_s$s.json; done
 #   build/bin/m2m merge /tmp/bo_s?.json -o results/ablation/beta_open.json
