@@ -4,10 +4,12 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "grid/layouts.hpp"
 #include "grid/map_io.hpp"
@@ -219,6 +221,26 @@ TEST_CASE("Replays: bad files and an unwritable --record exit with code 2", "[cl
   CHECK(run_cli("replay '" + plan.string() + "' --at 38 -o '" + page.string() + "'").code == 0);
   for (const fs::path& p : {cfg, cut, bad, future, scen}) fs::remove(p);
   fs::remove_all(dir);
+}
+
+TEST_CASE("m2m merge writes the union and records its own path as the output", "[cli][runner]") {
+  const std::string sweep =
+      "name: cli-merge\nticks: 100\noutput: /nowhere/parts.json\n"
+      "sweep: {map: [restricted], density: [0.3], agents: [8], method: [nearest]}\n";
+  const fs::path one = write_temp("merge1.yaml", "seeds: [1]\n" + sweep);
+  const fs::path two = write_temp("merge2.yaml", "seeds: [2]\n" + sweep);
+  const fs::path a = write_temp("merge1.json", ""), b = write_temp("merge2.json", "");
+  const fs::path out = write_temp("merged.json", "");
+  REQUIRE(run_cli("run '" + one.string() + "' -o '" + a.string() + "' --quiet").code == 0);
+  REQUIRE(run_cli("run '" + two.string() + "' -o '" + b.string() + "' --quiet").code == 0);
+  REQUIRE(run_cli("merge '" + b.string() + "' '" + a.string() + "' -o '" + out.string() + "'")
+              .code == 0);
+  const nlohmann::json merged = nlohmann::json::parse(std::ifstream(out));
+  CHECK(merged["config"]["output"] == out.string());
+  CHECK(merged["config"]["seeds"] == nlohmann::json::array({1, 2}));
+  REQUIRE(merged["runs"].size() == 2);
+  CHECK(merged["runs"][0]["seed"] == 1);
+  for (const fs::path& p : {one, two, a, b, out}) fs::remove(p);
 }
 
 TEST_CASE("m2m compare: bad input exits with code 2 naming what is missing", "[cli][compare]") {
