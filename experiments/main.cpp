@@ -119,11 +119,7 @@ int cmd_compare(const std::vector<std::string>& paths, const std::string& baseli
 int cmd_merge(const std::vector<std::string>& inputs, const std::string& output) {
   std::vector<nlohmann::json> parts;
   for (const auto& p : inputs) parts.push_back(read_results(p));
-  nlohmann::json merged = merge_results(parts, inputs);
-  // The merged file records where it is, as a sweep's own file does (parts were often written
-  // elsewhere, e.g. one per seed under /tmp).
-  merged["config"]["output"] = output;
-  write_json_atomic(output, merged);
+  write_json_atomic(output, merge_results(parts, inputs));
   std::fprintf(stderr, "merged %zu files into %s\n", inputs.size(), output.c_str());
   return 0;
 }

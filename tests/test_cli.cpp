@@ -223,7 +223,10 @@ TEST_CASE("Replays: bad files and an unwritable --record exit with code 2", "[cl
   fs::remove_all(dir);
 }
 
-TEST_CASE("m2m merge writes the union and records its own path as the output", "[cli][runner]") {
+TEST_CASE("m2m merge writes the union of seed parts; the config keeps the sweep's output",
+          "[cli][runner]") {
+  // config.output stays the sweep's own (as `m2m run -o` keeps it), so that merged shards equal
+  // one local sweep (scripts/slurm/test_slurm.sh).
   const std::string sweep =
       "name: cli-merge\nticks: 100\noutput: /nowhere/parts.json\n"
       "sweep: {map: [restricted], density: [0.3], agents: [8], method: [nearest]}\n";
@@ -236,7 +239,7 @@ TEST_CASE("m2m merge writes the union and records its own path as the output", "
   REQUIRE(run_cli("merge '" + b.string() + "' '" + a.string() + "' -o '" + out.string() + "'")
               .code == 0);
   const nlohmann::json merged = nlohmann::json::parse(std::ifstream(out));
-  CHECK(merged["config"]["output"] == out.string());
+  CHECK(merged["config"]["output"] == "/nowhere/parts.json");
   CHECK(merged["config"]["seeds"] == nlohmann::json::array({1, 2}));
   REQUIRE(merged["runs"].size() == 2);
   CHECK(merged["runs"][0]["seed"] == 1);
