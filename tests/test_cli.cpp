@@ -4,10 +4,10 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
-#include <nlohmann/json.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -236,8 +236,9 @@ TEST_CASE("m2m merge writes the union of seed parts; the config keeps the sweep'
   const fs::path out = write_temp("merged.json", "");
   REQUIRE(run_cli("run '" + one.string() + "' -o '" + a.string() + "' --quiet").code == 0);
   REQUIRE(run_cli("run '" + two.string() + "' -o '" + b.string() + "' --quiet").code == 0);
-  REQUIRE(run_cli("merge '" + b.string() + "' '" + a.string() + "' -o '" + out.string() + "'")
-              .code == 0);
+  REQUIRE(
+      run_cli("merge '" + b.string() + "' '" + a.string() + "' -o '" + out.string() + "'").code ==
+      0);
   const nlohmann::json merged = nlohmann::json::parse(std::ifstream(out));
   CHECK(merged["config"]["output"] == "/nowhere/parts.json");
   CHECK(merged["config"]["seeds"] == nlohmann::json::array({1, 2}));

@@ -132,8 +132,9 @@ TEST_CASE("compare pools only files of the same run length and task stream", "[c
   const json tasks = {{"max_active", 120}, {"release_per_tick", 4}, {"skus", 30}};
   short_run["config"] = {{"ticks", 2000}, {"tasks", tasks}};
   long_run["config"] = {{"ticks", 28800}, {"tasks", tasks}};
-  CHECK_THROWS_WITH(pool_results({short_run, long_run}, {"short.json", "long.json"}),
-                    Contains("long.json") && Contains("config.ticks is 28800 but 2000 in short.json"));
+  CHECK_THROWS_WITH(
+      pool_results({short_run, long_run}, {"short.json", "long.json"}),
+      Contains("long.json") && Contains("config.ticks is 28800 but 2000 in short.json"));
   long_run["config"]["ticks"] = 2000;
   long_run["config"]["tasks"]["release_per_tick"] = 2;
   CHECK_THROWS_WITH(pool_results({short_run, long_run}, {"short.json", "long.json"}),

@@ -140,8 +140,7 @@ TEST_CASE("Sweeps that differ in their conditions and variants merge to the swee
   const SweepOutcome a = sweep(config(low), (d / "low.json").string(), 1);
   const SweepOutcome b = sweep(config(high), (d / "high.json").string(), 1);
   REQUIRE(full.runs_done == 8);
-  const nlohmann::json merged =
-      merge_results({a.document, b.document}, {"low.json", "high.json"});
+  const nlohmann::json merged = merge_results({a.document, b.document}, {"low.json", "high.json"});
   REQUIRE(merged["runs"].size() == 6);  // density 0.3 x m2m@beta1 was in neither part
   CHECK(merged["config"]["sweep"]["density"] == nlohmann::json::array({0.3, 0.6}));
   CHECK(merged["config"]["sweep"]["method"] == nlohmann::json::array({"nearest", "m2m@beta1"}));
@@ -152,7 +151,8 @@ TEST_CASE("Sweeps that differ in their conditions and variants merge to the swee
   for (const auto& r : full_runs)
     if (!(r["density"] == 0.3 && r["method"] == "m2m@beta1")) expected.push_back(r);
   CHECK(without_timings(merged)["runs"] == nlohmann::json(expected));
-  CHECK(merged["config"]["methods"]["m2m@beta1"] == full.document["config"]["methods"]["m2m@beta1"]);
+  CHECK(merged["config"]["methods"]["m2m@beta1"] ==
+        full.document["config"]["methods"]["m2m@beta1"]);
   // A variant defined differently in two parts refuses.
   std::string other = high;
   other.replace(other.find("beta: 1"), 7, "beta: 2");
