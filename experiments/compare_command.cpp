@@ -1,6 +1,7 @@
 #include "compare_command.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -154,10 +155,12 @@ nlohmann::json pool_results(const std::vector<nlohmann::json>& files,
                             const std::vector<std::string>& names) {
   nlohmann::json pooled = {{"runs", nlohmann::json::array()}};
   std::map<std::string, std::size_t> first_file;  // run identity -> file index
+  // A seed pairs runs only of one instance: the same run length and task stream.
+  constexpr std::array<const char*, 2> kInstance{"ticks", "tasks"};
   for (std::size_t i = 0; i < files.size(); ++i) {
-    for (const char* key : {"ticks", "tasks"}) {
+    for (const char* key : kInstance) {
       const nlohmann::json* here = config_value(files[i], key);
-      const nlohmann::json* first = config_value(files[0], key);
+      const nlohmann::json* first = i > 0 ? config_value(files[0], key) : nullptr;
       if (here && first && *here != *first)
         throw_input_error(names[i], 0,
                           std::string("config.") + key + " is " + here->dump() + " but " +
