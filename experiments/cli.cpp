@@ -137,9 +137,11 @@ int cmd_merge(const std::vector<std::string>& inputs, const std::string& output)
   return 0;
 }
 
-int cmd_check(const std::string& path, const std::string& baseline, double tolerance) {
+int cmd_check(const std::string& path, const std::string& baseline, double tolerance,
+              bool same_seeds) {
   const CheckReport r =
-      check_against_baseline(read_results(path), read_results(baseline), tolerance);
+      same_seeds ? check_same_seeds(read_results(path), read_results(baseline), baseline)
+                 : check_against_baseline(read_results(path), read_results(baseline), tolerance);
   std::fputs(r.text.c_str(), stdout);
   return r.passed ? 0 : 1;
 }
@@ -199,8 +201,15 @@ int m2m::cli_main(int argc, char** argv, Registries& registries) {
   auto* check = app.add_subcommand("check", "compare results with a baseline (regression check)");
   check->add_option("results", results_path, "results JSON")->required();
   check->add_option("--baseline", baseline, "baseline results JSON")->required();
-  check->add_option("--tolerance", tolerance, "allowed relative drop of mean throughput")
-      ->check(CLI::Range(0.0, 1.0));
+  auto* tolerance_opt =
+      check->add_option("--tolerance", tolerance, "allowed relative drop of mean throughput")
+          ->check(CLI::Range(0.0, 1.0));
+  bool same_seeds = false;
+  check
+      ->add_flag("--same-seeds", same_seeds,
+                 "run by run against the baseline's runs of the same seeds, within each cell's "
+                 "95% CI")
+      ->excludes(tolerance_opt);
 
   auto* plan =
       app.add_subcommand("plan", "solve a one-shot MAPF instance from a MovingAI .scen file");
@@ -273,7 +282,7 @@ int m2m::cli_main(int argc, char** argv, Registries& registries) {
     if (*map) return cmd_map(map_spec, size, grid_only);
     if (*tables) return cmd_tables(results_path, format);
     if (*merge) return cmd_merge(inputs, out);
-    if (*check) return cmd_check(results_path, baseline, tolerance);
+    if (*check) return cmd_check(results_path, baseline, tolerance, same_seeds);
     if (*plan)
       return run_plan_command(map_spec, scen, k, planner, seconds, out, planner_params,
                               replay_file);

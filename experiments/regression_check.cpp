@@ -1,6 +1,7 @@
 #include "regression_check.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "results.hpp"
+#include "statistics.hpp"
 #include "util/input_error.hpp"
 
 namespace m2m {
@@ -21,6 +23,27 @@ std::string table_key(const nlohmann::json& t) {
          " M=" + std::to_string(t["agents"].get<int>()) + " " + t["method"].get<std::string>();
 }
 
+// Failed and collided runs fail any check.
+void check_run_health(const nlohmann::json& results, CheckReport& report, int& failed) {
+  for (const auto& r : results["runs"]) {
+    if (r.value("status", "ok") != "ok") {
+      report.passed = false;
+      ++failed;
+      report.text += "FAIL run " + run_key(r) + " failed: " + r.value("error", "") + "\n";
+    }
+    if (r.value("collisions", 0) != 0) {
+      report.passed = false;
+      ++failed;
+      report.text += "FAIL run " + run_key(r) + " collided\n";
+    }
+  }
+}
+
+std::string closing_line(int passed, int failed) {
+  // The closing line counts what was checked, in the form CI runners read.
+  return "check: " + std::to_string(passed) + " passed, " + std::to_string(failed) + " failed\n";
+}
+
 }  // namespace
 
 CheckReport check_against_baseline(const nlohmann::json& results, const nlohmann::json& baseline,
@@ -29,18 +52,7 @@ CheckReport check_against_baseline(const nlohmann::json& results, const nlohmann
   std::string& out = report.text;
   int passed = 0, failed = 0;
   char line[512];
-  for (const auto& r : results["runs"]) {
-    if (r.value("status", "ok") != "ok") {
-      report.passed = false;
-      ++failed;
-      out += "FAIL run " + run_key(r) + " failed: " + r.value("error", "") + "\n";
-    }
-    if (r.value("collisions", 0) != 0) {
-      report.passed = false;
-      ++failed;
-      out += "FAIL run " + run_key(r) + " collided\n";
-    }
-  }
+  check_run_health(results, report, failed);
   std::map<std::string, nlohmann::json> now;
   for (const auto& t : results["tables"]) now[table_key(t)] = t;
   for (const auto& b : baseline["tables"]) {
@@ -63,8 +75,56 @@ CheckReport check_against_baseline(const nlohmann::json& results, const nlohmann
     report.passed &= ok;
     ++(ok ? passed : failed);
   }
-  // The closing line counts the tables checked, in the form CI runners read.
-  out += "check: " + std::to_string(passed) + " passed, " + std::to_string(failed) + " failed\n";
+  out += closing_line(passed, failed);
+  return report;
+}
+
+CheckReport check_same_seeds(const nlohmann::json& results, const nlohmann::json& baseline,
+                             const std::string& baseline_name) {
+  const std::string differs = differing_setting(baseline.value("config", nlohmann::json::object()),
+                                                results.value("config", nlohmann::json::object()));
+  if (!differs.empty())
+    throw_input_error(baseline_name, 0,
+                      "the results were made with a different '" + differs +
+                          "': --same-seeds compares a rerun of part of this sweep");
+  std::map<std::string, const nlohmann::json*> base_runs;
+  for (const auto& r : baseline["runs"]) base_runs[run_key(r)] = &r;
+  std::map<std::string, const nlohmann::json*> cells;
+  for (const auto& t : baseline["tables"]) cells[table_key(t)] = &t;
+
+  CheckReport report;
+  int passed = 0, failed = 0;
+  check_run_health(results, report, failed);
+  char line[512];
+  for (const auto& r : results["runs"]) {
+    const std::string key = run_key(r);
+    const auto it = base_runs.find(key);
+    if (it == base_runs.end()) {
+      report.passed = false;
+      ++failed;
+      report.text += "FAIL " + key + ": not in " + baseline_name + "\n";
+      continue;
+    }
+    const nlohmann::json& cell = *cells.at(table_key(*it->second));
+    const nlohmann::json& tp = cell["throughput_per_min"];
+    // A cell of one run has no interval: the rerun must then equal it.
+    const int n = cell["runs"].get<int>();
+    const double half = n < 2 ? 0.0 : ci95_half_width(tp["std"].get<double>(), n);
+    const double base = it->second->at("throughput_per_min").get<double>();
+    const double cur = r.at("throughput_per_min").get<double>();
+    const bool ok = std::abs(cur - base) <= half;
+    std::snprintf(line, sizeof line,
+                  "%s %s: %.3f tasks/min, committed %.3f (%+.3f; the cell's 95%% CI +-%.3f)\n",
+                  ok ? "ok  " : "FAIL", key.c_str(), cur, base, cur - base, half);
+    report.text += line;
+    report.passed &= ok;
+    ++(ok ? passed : failed);
+  }
+  if (results["runs"].empty()) {
+    report.passed = false;
+    report.text += "FAIL the results hold no runs\n";
+  }
+  report.text += closing_line(passed, failed);
   return report;
 }
 

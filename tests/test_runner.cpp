@@ -233,6 +233,47 @@ TEST_CASE("A deliberately worse result fails the regression check", "[runner]") 
   CHECK_FALSE(check_against_baseline(failed, base, 0.03).passed);
 }
 
+TEST_CASE("--same-seeds checks a rerun seed by seed within the committed cell's CI", "[runner]") {
+  const SweepOutcome s = sweep(config(kSweep), "", 1);
+  nlohmann::json base = s.document;
+  // Cell rho = 0.3 gets 100 and 102 tasks/min: std sqrt(2), n = 2, so its 95% CI half-width is
+  // t(0.975, 1) x sqrt(2) / sqrt(2) = 12.7062.
+  for (auto& r : base["runs"])
+    if (r["density"].get<double>() == 0.3)
+      r["throughput_per_min"] = r["seed"].get<int>() == 1 ? 100.0 : 102.0;
+  base["tables"] = aggregate_tables(base["runs"]);
+  auto rerun_of_seed1 = [&](double throughput) {
+    nlohmann::json rerun = base;
+    rerun["runs"] = nlohmann::json::array();
+    for (const auto& r : base["runs"])
+      if (r["density"].get<double>() == 0.3 && r["seed"].get<int>() == 1) {
+        rerun["runs"].push_back(r);
+        rerun["runs"].back()["throughput_per_min"] = throughput;
+      }
+    rerun["tables"] = aggregate_tables(rerun["runs"]);
+    return rerun;
+  };
+  CHECK(check_same_seeds(rerun_of_seed1(100.0), base, "base.json").passed);
+  CHECK(check_same_seeds(rerun_of_seed1(112.70), base, "base.json").passed);
+  const CheckReport far = check_same_seeds(rerun_of_seed1(112.71), base, "base.json");
+  CHECK_FALSE(far.passed);
+  CHECK_THAT(far.text, Catch::Matchers::Contains("FAIL") && Catch::Matchers::Contains("+-12.706") &&
+                           Catch::Matchers::Contains("check: 0 passed, 1 failed"));
+  // A run the committed file does not hold fails; so does a run that collided.
+  nlohmann::json other_seed = rerun_of_seed1(100.0);
+  other_seed["runs"][0]["seed"] = 3;
+  CHECK_THAT(check_same_seeds(other_seed, base, "base.json").text,
+             Catch::Matchers::Contains("not in base.json"));
+  nlohmann::json collided = rerun_of_seed1(100.0);
+  collided["runs"][0]["collisions"] = 2;
+  CHECK_FALSE(check_same_seeds(collided, base, "base.json").passed);
+  // Another setting than the extent is bad input, naming it.
+  nlohmann::json longer = rerun_of_seed1(100.0);
+  longer["config"]["ticks"] = 160;
+  CHECK_THROWS_WITH(check_same_seeds(longer, base, "base.json"),
+                    Catch::Matchers::Contains("base.json") && Catch::Matchers::Contains("'ticks'"));
+}
+
 namespace {
 
 // Starts `m2m run` and sends it `signal` once `lines` run summaries have appeared on its stdout
