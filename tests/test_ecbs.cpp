@@ -1,19 +1,25 @@
 // ECBS (mapf/ecbs.hpp) and its plugin: hand-checked optimal instances (a swap through a corridor
 // pocket, target conflicts), on hundreds of random tiny instances every returned plan valid,
 // cost <= w x lower bound, lower bound <= the optimum, and with w = 1 the optimum itself (the
-// joint-state oracle of tiny_mapf.hpp); the w parameter's range.
+// joint-state oracle of tiny_mapf.hpp), with every high-level heuristic (none, DG, WDG); the
+// heuristics' parts (the two-robot CBS, the exact weighted vertex cover against brute force);
+// the w and heuristic parameters.
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <limits>
 
 #include "grid/distance_table.hpp"
 #include "grid_fixture.hpp"
 #include "mapf/corridor_reasoning.hpp"
+#include "mapf/dependency_graph.hpp"
 #include "mapf/ecbs.hpp"
 #include "mapf/ecbs_planner.hpp"
 #include "mapf/focal_space_time_search.hpp"
+#include "mapf/pair_cbs.hpp"
 #include "mapf/plan_validation.hpp"
 #include "mapf/reservation_table.hpp"
+#include "mapf/vertex_cover.hpp"
 #include "tiny_mapf.hpp"
 #include "util/input_error.hpp"
 #include "util/rng.hpp"
@@ -23,10 +29,14 @@ namespace {
 using m2m::Cell;
 
 // Target and corridor reasoning as given (both on unless a test says otherwise; the planner's
-// default has corridor reasoning off).
+// default has corridor reasoning off), and the high-level heuristic.
 struct Reasoning {
   bool target = true, corridor = true;
+  m2m::HighLevelHeuristic heuristic = m2m::HighLevelHeuristic::kNone;
 };
+
+constexpr std::array<m2m::HighLevelHeuristic, 3> kHeuristics{
+    m2m::HighLevelHeuristic::kNone, m2m::HighLevelHeuristic::kDg, m2m::HighLevelHeuristic::kWdg};
 
 m2m::PlanResult solve(const m2m::Grid& grid, const std::vector<Cell>& starts,
                       const std::vector<Cell>& goals, double w,
@@ -37,6 +47,7 @@ m2m::PlanResult solve(const m2m::Grid& grid, const std::vector<Cell>& starts,
   options.flex = flex;
   options.target_reasoning = reasoning.target;
   options.corridor_reasoning = reasoning.corridor;
+  options.heuristic = reasoning.heuristic;
   return m2m::solve_ecbs({&grid, &dist, starts, goals},
                          m2m::Budget{nodes, std::numeric_limits<double>::infinity()}, options);
 }
@@ -197,23 +208,26 @@ TEST_CASE("ECBS on random tiny instances: valid, within w of its bound, optimal 
     const std::vector<Cell>&starts = instance.starts, &goals = instance.goals;
     const long long optimum = m2m::test::optimal_soc(g, starts, goals);
     INFO("instance " << k << ": " << agents << " robots, optimum " << optimum);
-    for (const auto& [weight, flex] : {std::pair{1.0, false}, std::pair{1.5, false},
-                                       std::pair{1.0, true}, std::pair{1.5, true}}) {
-      INFO("w " << weight << ", flex " << flex);
-      // The hardest solvable instance here needs 4,606 nodes with w = 1; an unsolvable one
-      // would exhaust any budget (its constraint tree is infinite).
-      const m2m::PlanResult r = solve(g, starts, goals, weight, optimum < 0 ? 100 : 20000, flex);
-      if (optimum < 0) {
-        CHECK_FALSE(r.success);
-        continue;
+    for (const auto heuristic : kHeuristics)
+      for (const auto& [weight, flex] : {std::pair{1.0, false}, std::pair{1.5, false},
+                                         std::pair{1.0, true}, std::pair{1.5, true}}) {
+        INFO("w " << weight << ", flex " << flex << ", heuristic "
+                  << m2m::high_level_heuristic_name(heuristic));
+        // The hardest solvable instance here needs 4,606 nodes with w = 1; an unsolvable one
+        // would exhaust any budget (its constraint tree is infinite).
+        const m2m::PlanResult r = solve(g, starts, goals, weight, optimum < 0 ? 100 : 20000, flex,
+                                        Reasoning{true, true, heuristic});
+        if (optimum < 0) {
+          CHECK_FALSE(r.success);
+          continue;
+        }
+        require_valid(g, starts, goals, r);
+        const long long cost = m2m::sum_of_costs(r.paths);
+        CHECK(r.lower_bound <= optimum);
+        CHECK(cost >= optimum);
+        CHECK(static_cast<double>(cost) <= weight * static_cast<double>(r.lower_bound) + 1e-9);
+        if (weight == 1.0) CHECK(cost == optimum);
       }
-      require_valid(g, starts, goals, r);
-      const long long cost = m2m::sum_of_costs(r.paths);
-      CHECK(r.lower_bound <= optimum);
-      CHECK(cost >= optimum);
-      CHECK(static_cast<double>(cost) <= weight * static_cast<double>(r.lower_bound) + 1e-9);
-      if (weight == 1.0) CHECK(cost == optimum);
-    }
     (optimum < 0 ? unsolvable : solved) += 1;
   }
   CHECK(solved >= 150);  // the instances are mostly solvable, some not
@@ -222,8 +236,9 @@ TEST_CASE("ECBS on random tiny instances: valid, within w of its bound, optimal 
 
 TEST_CASE("ECBS with each reasoning switch on random tiny instances: optimal with w = 1",
           "[ecbs][reasoning]") {
-  // The oracle test above, once per combination of target and corridor reasoning: the splits
-  // must lose no solution (w = 1: the optimum) and keep the certificate (cost <= w x bound).
+  // The oracle test above, once per combination of target and corridor reasoning and high-level
+  // heuristic: the splits must lose no solution and the heuristics must not overestimate (w = 1:
+  // the optimum), and the certificate must hold (cost <= w x bound).
   m2m::Rng rng(25);
   int solved = 0;
   for (int k = 0; k < 200; ++k) {
@@ -239,16 +254,18 @@ TEST_CASE("ECBS with each reasoning switch on random tiny instances: optimal wit
     INFO("instance " << k << ": " << agents << " robots, optimum " << optimum);
     for (const bool target : {false, true})
       for (const bool corridor : {false, true})
-        for (const double weight : {1.0, 1.5}) {
-          INFO("target " << target << ", corridor " << corridor << ", w " << weight);
-          const m2m::PlanResult r =
-              solve(g, starts, goals, weight, 20000, false, Reasoning{target, corridor});
-          require_valid(g, starts, goals, r);
-          const long long cost = m2m::sum_of_costs(r.paths);
-          CHECK(r.lower_bound <= optimum);
-          CHECK(static_cast<double>(cost) <= weight * static_cast<double>(r.lower_bound) + 1e-9);
-          if (weight == 1.0) CHECK(cost == optimum);
-        }
+        for (const auto heuristic : kHeuristics)
+          for (const double weight : {1.0, 1.5}) {
+            INFO("target " << target << ", corridor " << corridor << ", heuristic "
+                           << m2m::high_level_heuristic_name(heuristic) << ", w " << weight);
+            const m2m::PlanResult r = solve(g, starts, goals, weight, 20000, false,
+                                            Reasoning{target, corridor, heuristic});
+            require_valid(g, starts, goals, r);
+            const long long cost = m2m::sum_of_costs(r.paths);
+            CHECK(r.lower_bound <= optimum);
+            CHECK(static_cast<double>(cost) <= weight * static_cast<double>(r.lower_bound) + 1e-9);
+            if (weight == 1.0) CHECK(cost == optimum);
+          }
     ++solved;
   }
   CHECK(solved >= 100);
@@ -353,9 +370,9 @@ TEST_CASE("ecbs plugin: target and corridor reasoning switches, echoed, unknown 
   const auto defaults = registry.make("ecbs", YAML::Load("{}"), "cfg.yaml", "planner");
   CHECK(defaults->params()["target_reasoning"] == true);
   CHECK(defaults->params()["corridor_reasoning"] == false);
-  const auto off = registry.make(
-      "ecbs", YAML::Load("{target_reasoning: false, corridor_reasoning: true}"), "cfg.yaml",
-      "planner");
+  const auto off =
+      registry.make("ecbs", YAML::Load("{target_reasoning: false, corridor_reasoning: true}"),
+                    "cfg.yaml", "planner");
   CHECK(off->params()["target_reasoning"] == false);
   CHECK(off->params()["corridor_reasoning"] == true);
   CHECK_THROWS_WITH(
@@ -386,12 +403,14 @@ namespace {
 m2m::PlanResult solve_around(const m2m::Grid& grid, const std::vector<Cell>& starts,
                              const std::vector<Cell>& goals, const std::vector<m2m::Path>& fixed,
                              m2m::FocalOrder order = m2m::FocalOrder::kTight,
-                             std::int64_t nodes = 20000) {
+                             std::int64_t nodes = 20000,
+                             m2m::HighLevelHeuristic heuristic = m2m::HighLevelHeuristic::kNone) {
   const m2m::DistanceTable dist(grid);
   m2m::PlanningProblem problem{&grid, &dist, starts, goals};
   problem.fixed = fixed;
   m2m::EcbsOptions options{1.0};
   options.low_level_order = order;
+  options.heuristic = heuristic;
   return m2m::solve_ecbs(problem, m2m::Budget{nodes, std::numeric_limits<double>::infinity()},
                          options);
 }
@@ -473,13 +492,15 @@ TEST_CASE("ECBS around fixed paths on random tiny instances: valid with them, op
     const std::vector<m2m::Path> fixed{all.paths[2]};
     const std::vector<Cell> starts{instance.starts[0], instance.starts[1]};
     const std::vector<Cell> goals{instance.goals[0], instance.goals[1]};
-    for (const auto order : {m2m::FocalOrder::kTight, m2m::FocalOrder::kOriginal}) {
-      INFO("instance " << k << ", order " << static_cast<int>(order));
-      const m2m::PlanResult r = solve_around(g, starts, goals, fixed, order);
-      require_valid_with(g, starts, goals, fixed, r);
-      CHECK(m2m::sum_of_costs(r.paths) ==
-            m2m::path_cost(all.paths[0]) + m2m::path_cost(all.paths[1]));
-    }
+    for (const auto order : {m2m::FocalOrder::kTight, m2m::FocalOrder::kOriginal})
+      for (const auto heuristic : kHeuristics) {
+        INFO("instance " << k << ", order " << static_cast<int>(order) << ", heuristic "
+                         << m2m::high_level_heuristic_name(heuristic));
+        const m2m::PlanResult r = solve_around(g, starts, goals, fixed, order, 20000, heuristic);
+        require_valid_with(g, starts, goals, fixed, r);
+        CHECK(m2m::sum_of_costs(r.paths) ==
+              m2m::path_cost(all.paths[0]) + m2m::path_cost(all.paths[1]));
+      }
     ++checked;
   }
   CHECK(checked >= 40);
@@ -497,4 +518,151 @@ TEST_CASE("Planners other than ECBS reject fixed paths", "[ecbs][fixed]") {
     const auto planner = registry.make(name, YAML::Node(), "test", "planner");
     CHECK_THROWS_AS(planner->plan(problem, m2m::Budget{}), std::invalid_argument);
   }
+}
+
+TEST_CASE("Minimum weighted vertex cover: exact against brute force on random small graphs",
+          "[ecbs][heuristic]") {
+  m2m::Rng rng(7);
+  for (int k = 0; k < 300; ++k) {
+    const int n = static_cast<int>(m2m::uniform_int(rng, 1, 7));
+    const int max_weight = k % 3 == 0 ? 1 : 3;  // every third graph a DG (weights 1)
+    std::vector<m2m::WeightedEdge> edges;
+    std::vector<std::vector<int>> w(static_cast<std::size_t>(n), std::vector<int>(n, 0));
+    for (int u = 0; u < n; ++u)
+      for (int v = u + 1; v < n; ++v)
+        if (m2m::uniform_int(rng, 0, 2) == 0) {
+          const int weight = static_cast<int>(m2m::uniform_int(rng, 1, max_weight));
+          edges.push_back({u, v, weight});
+          w[static_cast<std::size_t>(u)][static_cast<std::size_t>(v)] = weight;
+        }
+    // Brute force: every x in [0, max_weight]^n.
+    long long best = std::numeric_limits<long long>::max();
+    std::vector<int> x(static_cast<std::size_t>(n), 0);
+    for (;;) {
+      bool covers = true;
+      long long sum = 0;
+      for (int u = 0; u < n; ++u) {
+        sum += x[static_cast<std::size_t>(u)];
+        for (int v = u + 1; v < n; ++v)
+          covers = covers && x[static_cast<std::size_t>(u)] + x[static_cast<std::size_t>(v)] >=
+                                 w[static_cast<std::size_t>(u)][static_cast<std::size_t>(v)];
+      }
+      if (covers) best = std::min(best, sum);
+      int u = 0;
+      while (u < n && x[static_cast<std::size_t>(u)] == max_weight)
+        x[static_cast<std::size_t>(u++)] = 0;
+      if (u == n) break;
+      ++x[static_cast<std::size_t>(u)];
+    }
+    INFO("graph " << k << ": " << n << " vertices, " << edges.size() << " edges");
+    const m2m::VertexCover cover = m2m::min_weighted_vertex_cover(n, edges);
+    CHECK(cover.exact);
+    CHECK(cover.value == best);
+    // Out of nodes: not exact, and still a lower bound.
+    const m2m::VertexCover cut = m2m::min_weighted_vertex_cover(n, edges, 1);
+    CHECK(cut.value <= best);
+  }
+  // A star of weight-2 edges: the centre pays 2 once (not 2 per edge).
+  CHECK(m2m::min_weighted_vertex_cover(4, {{0, 1, 2}, {0, 2, 2}, {0, 3, 2}}).value == 2);
+  // A triangle of weight 1 needs two vertices; of weight 2, x = (1, 1, 1).
+  CHECK(m2m::min_weighted_vertex_cover(3, {{0, 1, 1}, {1, 2, 1}, {0, 2, 1}}).value == 2);
+  CHECK(m2m::min_weighted_vertex_cover(3, {{0, 1, 2}, {1, 2, 2}, {0, 2, 2}}).value == 3);
+}
+
+TEST_CASE("ECBS heuristics: two robots swap through a corridor with one pocket",
+          "[ecbs][heuristic]") {
+  // Alone each robot needs 3 steps; together one steps into the pocket and back out: 5 + 3 = 8.
+  // The pair's optimum is 2 above the sum of the single optima, so WDG's h at the root is 2
+  // (the edge weight) and DG's is 1 (one edge, one vertex to cover); the root LB is 8 or 7
+  // instead of 6.
+  const m2m::Grid g = m2m::test::grid_from_rows({"@.@@", "...."});
+  const m2m::DistanceTable dist(g);
+  const std::vector<Cell> starts{g.at(1, 0), g.at(1, 3)}, goals{g.at(1, 3), g.at(1, 0)};
+  REQUIRE(m2m::test::optimal_soc(g, starts, goals) == 8);
+
+  m2m::PairCbs pair(g, dist);
+  const m2m::PairCost exact = pair.solve({starts[0], starts[1]}, {goals[0], goals[1]}, {}, 100);
+  CHECK(exact.single == std::array<int, 2>{3, 3});
+  CHECK(exact.cost == 8);
+  CHECK(exact.exact);
+  const m2m::PairCost dependent =
+      pair.solve({starts[0], starts[1]}, {goals[0], goals[1]}, {}, 100, true);
+  CHECK(dependent.cost > 6);  // stopped once the pair is shown dependent
+  CHECK(dependent.cost <= 8);
+  const m2m::PairCost cut = pair.solve({starts[0], starts[1]}, {goals[0], goals[1]}, {}, 0);
+  CHECK_FALSE(cut.exact);
+  CHECK(cut.cost == 6);  // out of nodes at the root: its cost, a lower bound
+
+  for (const auto& [kind, h] :
+       {std::pair{m2m::HighLevelHeuristic::kWdg, 2}, std::pair{m2m::HighLevelHeuristic::kDg, 1}}) {
+    INFO(m2m::high_level_heuristic_name(kind));
+    m2m::DependencyGraph graph(g, dist, m2m::DependencyGraphOptions{kind});
+    std::vector<m2m::HeuristicAgent> agents{{0, starts[0], goals[0], 3, {}},
+                                            {1, starts[1], goals[1], 3, {}}};
+    CHECK(graph.evaluate(agents, {{0, 1}}) == h);
+    CHECK(graph.pair_searches() == 1);
+    CHECK(graph.evaluate(agents, {{1, 0}}) == h);  // the same pair: from the cache
+    CHECK(graph.pair_searches() == 1);
+    CHECK(graph.cache_hits() == 1);
+    // Bounds below the single optima (a focal low level's f_min with w > 1) add the gap.
+    agents[0].lb = agents[1].lb = 2;
+    CHECK(graph.evaluate(agents, {{0, 1}}) == h + 2);
+    // A constraint on robot 0 is another key: searched again.
+    agents[0].constraints.vertex.emplace_back(g.at(1, 1), 1);
+    CHECK(graph.evaluate(agents, {{0, 1}}).has_value());
+    CHECK(graph.pair_searches() == 2);
+  }
+
+  // The whole search: with w = 2 the plan found early may cost up to twice the bound, and the
+  // bound it reports is the root's (all heuristics: the optimum 8 with w = 1).
+  for (const auto& [kind, lb] :
+       {std::pair{m2m::HighLevelHeuristic::kNone, 6}, std::pair{m2m::HighLevelHeuristic::kDg, 7},
+        std::pair{m2m::HighLevelHeuristic::kWdg, 8}}) {
+    INFO(m2m::high_level_heuristic_name(kind));
+    const m2m::PlanResult r =
+        solve(g, starts, goals, 2.0, 20000, false, Reasoning{true, false, kind});
+    require_valid(g, starts, goals, r);
+    CHECK(r.lower_bound == lb);
+    const m2m::PlanResult optimal =
+        solve(g, starts, goals, 1.0, 20000, false, Reasoning{true, false, kind});
+    require_valid(g, starts, goals, optimal);
+    CHECK(m2m::sum_of_costs(optimal.paths) == 8);
+    CHECK(optimal.lower_bound == 8);
+  }
+}
+
+TEST_CASE("ECBS heuristics: a pair without a joint plan proves the node has none",
+          "[ecbs][heuristic]") {
+  // Robot 0's goal is forbidden from t = 0 on (a "finishes by" constraint of another robot), so
+  // the pair has no plan: the two-robot search says so, and the heuristic returns no value (the
+  // high level drops such a node).
+  const m2m::Grid g = m2m::test::grid_from_rows({"....."});
+  const m2m::DistanceTable dist(g);
+  std::array<m2m::AgentConstraints, 2> constraints;
+  constraints[0].from_time.emplace_back(g.at(0, 4), 0);
+  m2m::PairCbs pair(g, dist);
+  const m2m::PairCost none =
+      pair.solve({g.at(0, 0), g.at(0, 1)}, {g.at(0, 4), g.at(0, 2)}, constraints, 100);
+  CHECK(none.infeasible);
+  m2m::DependencyGraph graph(g, dist, m2m::DependencyGraphOptions{m2m::HighLevelHeuristic::kWdg});
+  const std::vector<m2m::HeuristicAgent> agents{{0, g.at(0, 0), g.at(0, 4), 4, constraints[0]},
+                                                {1, g.at(0, 1), g.at(0, 2), 1, {}}};
+  CHECK_FALSE(graph.evaluate(agents, {{0, 1}}).has_value());
+}
+
+TEST_CASE("ecbs plugin: heuristic none|dg|wdg, echoed, unknown names rejected",
+          "[ecbs][heuristic]") {
+  m2m::PlannerRegistry registry("planner");
+  m2m::register_builtin_planners(registry);
+  CHECK(registry.make("ecbs", YAML::Load("{}"), "cfg.yaml", "planner")->params()["heuristic"] ==
+        "none");
+  for (const char* name : {"none", "dg", "wdg"})
+    CHECK(registry
+              .make("ecbs", YAML::Load(std::string("{heuristic: ") + name + "}"), "cfg.yaml",
+                    "planner")
+              ->params()["heuristic"] == name);
+  CHECK_THROWS_WITH(registry.make("ecbs", YAML::Load("{heuristic: foo}"), "cfg.yaml", "planner"),
+                    Catch::Contains("planner.heuristic") && Catch::Contains("none, dg, wdg"));
+  CHECK_THROWS_AS(registry.make("ecbs", YAML::Load("{heuristic: foo}"), "cfg.yaml", "planner"),
+                  m2m::InputError);
 }

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <optional>
 #include <set>
 #include <tuple>
 #include <utility>
 
 #include "mapf/corridor_reasoning.hpp"
+#include "mapf/dependency_graph.hpp"
 #include "mapf/focal_space_time_search.hpp"
 #include "mapf/plan_validation.hpp"
 #include "mapf/reservation_table.hpp"
@@ -51,7 +53,12 @@ struct CtNode {
   int parent = -1;
   Constraint constraint;  // agent < 0 at the root
   std::vector<Replanned> replanned;
-  long long cost = 0, lb = 0;
+  long long cost = 0;
+  // sum_lb: the sum of the robots' lower bounds; lb: the node's lower bound, at least sum_lb and
+  // the parent's lb (every plan of the node is one of the parent's), raised by the high-level
+  // heuristic (EcbsOptions::heuristic) once h_done.
+  long long sum_lb = 0, lb = 0;
+  bool h_done = false;
   int conflicts = 0;  // conflicting robot pairs
 };
 
@@ -87,10 +94,14 @@ class EcbsSearch {
         // Full horizon only: the corridor argument needs collision-freedom at every time
         // (mapf/corridor_reasoning.hpp).
         corridor_(options.corridor_reasoning && options.window <= 0),
+        // Full horizon only, like corridor reasoning: the two-robot searches solve the
+        // full-horizon pair problem, which bounds no windowed plan's cost.
+        heuristic_(options.window <= 0 ? options.heuristic : HighLevelHeuristic::kNone),
         n_(static_cast<int>(problem.starts.size())),
         window_(options.window > 0 ? options.window : std::numeric_limits<int>::max()),
         low_(*problem.grid, *problem.dist, options.low_level_order),
         corridors_(*problem.grid, *problem.dist),
+        pair_graph_(*problem.grid, *problem.dist, DependencyGraphOptions{heuristic_}),
         soft_(problem.grid->size()),
         fixed_(problem.grid->size()),
         tracker_(budget),
@@ -126,7 +137,7 @@ class EcbsSearch {
  private:
   PlanResult finish() {
     result_.seconds = tracker_.seconds();
-    result_.low_level_calls = low_level_calls_;
+    result_.low_level_calls = low_level_calls_ + pair_graph_.low_level_calls();
     return result_;
   }
 
@@ -154,13 +165,15 @@ class EcbsSearch {
     CtNode root;
     for (int i = 0; i < n_; ++i) {
       root.cost += path_cost(root_.paths[static_cast<std::size_t>(i)]);
-      root.lb += root_.lbs[static_cast<std::size_t>(i)];
+      root.sum_lb += root_.lbs[static_cast<std::size_t>(i)];
     }
+    root.lb = root.sum_lb;
     nodes_.push_back(std::move(root));
     materialize(0);
     nodes_[0].conflicts = analyse().first;
     min_lb_ = nodes_[0].lb;
     insert_open(0);
+    update_focal();  // the root's h
     return true;
   }
 
@@ -193,7 +206,8 @@ class EcbsSearch {
     int longest = 0;
     for (const Path* p : paths_) longest = std::max(longest, static_cast<int>(p->size()) - 1);
     longest = std::min(longest, window_);
-    std::vector<std::uint64_t> pairs;
+    std::vector<std::uint64_t>& pairs = pairs_;
+    pairs.clear();
     Conflict first;
     bool found = false, found_target = false;
     const auto record = [&](int x, int y) {
@@ -243,18 +257,18 @@ class EcbsSearch {
     }
     stamp_base_ += longest + 2;
     std::sort(pairs.begin(), pairs.end());
-    const auto count = std::unique(pairs.begin(), pairs.end()) - pairs.begin();
-    return {static_cast<int>(count), first};
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    return {static_cast<int>(pairs.size()), first};
   }
 
   // The two constraints that split `c`. A vertex or swap conflict of two robots crossing a
   // corridor in opposite directions splits on who crosses first (corridor reasoning, Li et al.
-  // AIJ 2021 §5; mapf/corridor_reasoning.hpp), when that is on and applies. A target conflict splits on robot a's finish time
-  // alone (target reasoning, Li et al. AIJ 2021): a finishes after t, or by t and then no robot
-  // may use its goal from t on. The two children share no solution, and the second forbids the
-  // goal to every robot at once (a "b not at g from t" child would leave a's finish time open,
-  // so the same plans were searched under both children, and each further robot crossing g
-  // split again).
+  // AIJ 2021 §5; mapf/corridor_reasoning.hpp), when that is on and applies. A target conflict
+  // splits on robot a's finish time alone (target reasoning, Li et al. AIJ 2021): a finishes after
+  // t, or by t and then no robot may use its goal from t on. The two children share no solution,
+  // and the second forbids the goal to every robot at once (a "b not at g from t" child would leave
+  // a's finish time open, so the same plans were searched under both children, and each further
+  // robot crossing g split again).
   std::pair<Constraint, Constraint> split(const Conflict& c) {
     using K = Constraint::Kind;
     if (corridor_ && c.kind != Conflict::Kind::kTarget) {
@@ -316,6 +330,7 @@ class EcbsSearch {
       child.parent = id;
       child.constraint = constraint;
       child.cost = parent.cost;
+      child.sum_lb = parent.sum_lb;
       child.lb = parent.lb;
       const std::vector<int> agents = violators(constraint);
       child.replanned.reserve(agents.size());  // paths_ points into it
@@ -336,7 +351,8 @@ class EcbsSearch {
         }
         const int lb = std::max(p.lower_bound, lbs[ua]);  // more constraints: no lower optimum
         child.cost += path_cost(p.path) - path_cost(*paths[ua]);
-        child.lb += lb - lbs[ua];
+        child.sum_lb += lb - lbs[ua];
+        child.lb = std::max(parent.lb, child.sum_lb);
         child.replanned.push_back({a, std::move(p.path), lb});
         paths_[ua] = &child.replanned.back().path;
       }
@@ -356,6 +372,7 @@ class EcbsSearch {
       if (within && child.cost <= bound() && child.conflicts < parent.conflicts) {
         child.constraint.kind = Constraint::Kind::kNone;
         for (Replanned& r : child.replanned) r.lb = lbs[static_cast<std::size_t>(r.agent)];
+        child.sum_lb = parent.sum_lb;
         child.lb = parent.lb;
         children.assign(1, std::move(child));
         break;
@@ -405,11 +422,14 @@ class EcbsSearch {
   // Flex distribution (Chan et al., AAAI 2022): the low-level bound of a robot replanned in
   // `child` (whose path in the parent costs `own`) is w x the child's lower bound minus what the
   // other robots' paths cost, so the path may take the slack they leave, and the child still
-  // costs at most w x its lower bound. 0 (no raise) when flex is off.
+  // costs at most w x its lower bound. The bound taken is the sum of the robots' bounds, not the
+  // node's lb with the high-level heuristic's h: h's slack let robots take longer paths with w = 1
+  // and blew a tiny 3-robot search up from 1,826 nodes to more than 20,000 (tests/test_ecbs.cpp).
+  // 0 (no raise) when flex is off.
   int flex_bound(const CtNode& child, long long own) const {
     if (!flex_) return 0;
     const long long node_bound =
-        static_cast<long long>(std::floor(w_ * static_cast<double>(child.lb) + 1e-9));
+        static_cast<long long>(std::floor(w_ * static_cast<double>(child.sum_lb) + 1e-9));
     const long long others = child.cost - own;
     return static_cast<int>(
         std::clamp<long long>(node_bound - others, 0, std::numeric_limits<int>::max()));
@@ -419,10 +439,15 @@ class EcbsSearch {
     return static_cast<long long>(std::floor(w_ * static_cast<double>(min_lb_) + 1e-9));
   }
 
+  // FOCAL: the open nodes with max(cost, lb) <= w x min LB. Without a heuristic cost >= lb
+  // (each path costs at least its robot's bound); with one, lb can exceed the cost of paths that
+  // still conflict, and a node whose lb is above the bound holds no plan within it.
+  static long long focal_cost(const CtNode& x) { return std::max(x.cost, x.lb); }
+
   void insert_open(int id) {
     const CtNode& x = nodes_[static_cast<std::size_t>(id)];
     open_.emplace(x.lb, id);
-    if (x.cost <= bound()) focal_.emplace(x.conflicts, x.lb, x.cost, id);
+    if (focal_cost(x) <= bound()) focal_.emplace(x.conflicts, x.lb, x.cost, id);
   }
   void erase_open(int id) {
     const CtNode& x = nodes_[static_cast<std::size_t>(id)];
@@ -432,16 +457,68 @@ class EcbsSearch {
 
   // After min LB rises, FOCAL gains the open nodes whose cost is within the new bound.
   void update_focal() {
+    settle_front();
     if (open_.empty()) return;
     const long long old_bound = bound();
     min_lb_ = std::max(min_lb_, open_.begin()->first);
     const long long new_bound = bound();
     if (new_bound == old_bound) return;
     for (const auto& [lb, id] : open_) {
-      if (lb > new_bound) break;  // cost >= lb
+      if (lb > new_bound) break;  // focal_cost >= lb
       const CtNode& x = nodes_[static_cast<std::size_t>(id)];
-      if (x.cost > old_bound && x.cost <= new_bound) focal_.emplace(x.conflicts, x.lb, x.cost, id);
+      const long long c = focal_cost(x);
+      if (c > old_bound && c <= new_bound) focal_.emplace(x.conflicts, x.lb, x.cost, id);
     }
+  }
+
+  // The high-level heuristic (mapf/dependency_graph.hpp), evaluated lazily: only min LB decides
+  // the focal bound and the certificate, so only the node at the front of OPEN gets its h (EECBS
+  // evaluates it on the nodes it takes from CLEANUP, its min-LB list, for the same reason). A node
+  // whose lb rises goes back into OPEN; one with a pair of robots that has no joint plan under its
+  // constraints holds no plan and is dropped.
+  void settle_front() {
+    if (heuristic_ == HighLevelHeuristic::kNone) return;
+    while (!open_.empty() && !tracker_.exhausted()) {
+      const int id = open_.begin()->second;
+      CtNode& x = nodes_[static_cast<std::size_t>(id)];
+      if (x.h_done) return;
+      x.h_done = true;
+      const std::optional<long long> h = evaluate_h(id);
+      if (!h) {
+        erase_open(id);
+        continue;
+      }
+      const long long lb = std::max(x.lb, x.sum_lb + *h);
+      if (lb == x.lb) return;
+      erase_open(id);
+      x.lb = lb;
+      insert_open(id);
+    }
+  }
+
+  // h of node `id` over its conflicting robot pairs (only those: EECBS's choice; other pairs may
+  // be dependent too, but finding them would cost a two-robot search per pair of robots).
+  std::optional<long long> evaluate_h(int id) {
+    materialize(id);
+    analyse();
+    std::vector<HeuristicAgent> agents;
+    std::vector<int> index(static_cast<std::size_t>(n_), -1);
+    std::vector<std::pair<int, int>> pairs;
+    const Constraint none{Constraint::Kind::kNone};
+    const auto vertex = [&](int a) {
+      auto& k = index[static_cast<std::size_t>(a)];
+      if (k < 0) {
+        k = static_cast<int>(agents.size());
+        const auto ua = static_cast<std::size_t>(a);
+        agents.push_back(
+            {a, problem_.starts[ua], problem_.goals[ua], lbs_[ua], constraints_of(a, id, none)});
+      }
+      return k;
+    };
+    for (const std::uint64_t p : pairs_)
+      pairs.emplace_back(vertex(static_cast<int>(p >> 32)),
+                         vertex(static_cast<int>(p & 0xffffffffu)));
+    return pair_graph_.evaluate(agents, pairs, &tracker_clock_, budget_.time_limit_s);
   }
 
   const RootPaths* reuse_;  // the root of an earlier search of the same problem, or null
@@ -449,9 +526,11 @@ class EcbsSearch {
   Budget budget_;
   double w_;
   bool flex_, target_, corridor_;
+  HighLevelHeuristic heuristic_;
   int n_, window_;
   FocalSpaceTimeSearch low_;
   CorridorReasoning corridors_;
+  DependencyGraph pair_graph_;
   ReservationTable soft_;
   ReservationTable fixed_;  // problem_.fixed: hard for every robot (PlanningProblem::fixed)
   BudgetTracker tracker_;
@@ -460,6 +539,7 @@ class EcbsSearch {
   RootPaths root_;
   std::vector<const Path*> paths_;
   std::vector<int> lbs_;
+  std::vector<std::uint64_t> pairs_;  // the conflicting pairs analyse() found, (min << 32 | max)
   std::set<std::pair<long long, int>> open_;                    // (lb, node)
   std::set<std::tuple<int, long long, long long, int>> focal_;  // (conflicts, lb, cost, node)
   long long min_lb_ = 0;

@@ -5,16 +5,18 @@
 //
 // High level: a best-first search over constraint-tree nodes, as in CBS (Sharon et al. 2015). A
 // node holds one path per robot and the constraints that produced them; its LB is the sum of the
-// robots' low-level lower bounds, its cost the sum of their path costs. OPEN is ordered by LB;
-// FOCAL holds the open nodes with cost <= w * min LB and is ordered by the number of conflicting
-// robot pairs, then LB, then cost (EECBS's order). The node popped from FOCAL is checked: without
-// conflicts it is the solution; otherwise its earliest target conflict (else its earliest
-// conflict) splits it into two children, each adding one constraint, and the robots whose paths
-// break it are replanned by the low level (mapf/focal_space_time_search.hpp, a focal search with
-// the same w against the other robots' paths). A child with a robot that has no path is dropped.
-// Bypass: a child whose new paths have fewer conflicts, each within w x its robot's bound and
-// the node within the focal bound, replaces the node's paths instead of the split.
-// Flex distribution (Chan, Li, Gange, Harabor, Stuckey & Koenig, "Flex distribution for
+// robots' low-level lower bounds (with EcbsOptions::heuristic plus the DG or WDG h of its
+// conflicting pairs, mapf/dependency_graph.hpp, computed when the node reaches the front of
+// OPEN; never below its parent's LB), its cost the sum of their path costs. OPEN is ordered by
+// LB; FOCAL holds the open nodes with max(cost, LB) <= w * min LB and is ordered by the number of
+// conflicting robot pairs, then LB, then cost (EECBS's order). The node popped from FOCAL is
+// checked: without conflicts it is the solution; otherwise its earliest target conflict (else its
+// earliest conflict) splits it into two children, each adding one constraint, and the robots whose
+// paths break it are replanned by the low level (mapf/focal_space_time_search.hpp, a focal search
+// with the same w against the other robots' paths). A child with a robot that has no path is
+// dropped. Bypass: a child whose new paths have fewer conflicts, each within w x its robot's bound
+// and the node within the focal bound, replaces the node's paths instead of the split. Flex
+// distribution (Chan, Li, Gange, Harabor, Stuckey & Koenig, "Flex distribution for
 // bounded-suboptimal multi-agent path finding", AAAI 2022; EcbsOptions::flex): a replanned
 // robot's low level may use the slack the other robots' paths leave below w x the node's lower
 // bound, not only w x its own bound. The certificate (cost <= w x min LB) is unchanged.
@@ -42,6 +44,7 @@
 // mode (EcbsOptions::fallback_window; docs/PLANNERS.md, "Lifelong failures").
 #include <cstdint>
 
+#include "mapf/dependency_graph.hpp"
 #include "mapf/focal_space_time_search.hpp"
 #include "mapf/planner.hpp"
 #include "util/budget.hpp"
@@ -72,6 +75,10 @@ struct EcbsOptions {
   // corridor in opposite directions split on who crosses first, with range constraints on its
   // ends. Full-horizon searches only (ignored in windowed mode).
   bool corridor_reasoning = false;
+  // The high-level heuristic (mapf/dependency_graph.hpp; Li et al. IJCAI 2019, as EECBS uses
+  // it): a node's LB becomes the sum of the robots' bounds plus the DG or WDG h of its conflicting
+  // pairs. Full-horizon searches only (ignored in windowed mode). kNone: the plain sum.
+  HighLevelHeuristic heuristic = HighLevelHeuristic::kNone;
 };
 
 PlanResult solve_ecbs(const PlanningProblem& problem, const Budget& budget,

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <utility>
 
 namespace m2m {
@@ -15,6 +16,9 @@ EcbsParams read_ecbs_params(ParamReader& reader) {
               std::numeric_limits<std::int64_t>::max());
   reader.read("target_reasoning", p.target_reasoning);
   reader.read("corridor_reasoning", p.corridor_reasoning);
+  std::string heuristic = high_level_heuristic_name(p.heuristic);
+  reader.read("heuristic", heuristic, high_level_heuristic_names());
+  p.heuristic = *high_level_heuristic_from_name(heuristic);
   return p;
 }
 
@@ -28,6 +32,7 @@ PlanResult EcbsPlanner::plan(const PlanningProblem& problem, const Budget& budge
   options.fallback_after = params_.fallback_after;
   options.target_reasoning = params_.target_reasoning;
   options.corridor_reasoning = params_.corridor_reasoning;
+  options.heuristic = params_.heuristic;
   return solve_ecbs(problem, budget, options);
 }
 
@@ -36,8 +41,9 @@ void register_ecbs_planner(PlannerRegistry& registry) {
                 "Enhanced CBS (Barer et al. 2014), focal search at both levels, sum of costs <= "
                 "w x lower bound (w); symmetry reasoning (Li et al. AIJ 2021): target "
                 "conflicts split on the finish time (target_reasoning), opposite corridor "
-                "crossings on who goes first (corridor_reasoning); optional lifelong fallback "
-                "to a conflict window (fallback_window, fallback_after)",
+                "crossings on who goes first (corridor_reasoning); high-level heuristic "
+                "none|dg|wdg (heuristic; Li et al. IJCAI 2019); optional lifelong fallback to a "
+                "conflict window (fallback_window, fallback_after)",
                 [](ParamReader& reader) -> std::unique_ptr<Planner> {
                   const EcbsParams p = read_ecbs_params(reader);
                   return std::make_unique<EcbsPlanner>(p, reader.echo());

@@ -23,10 +23,13 @@ struct EcbsParams {
   // so it is opt-in.
   bool target_reasoning = true;
   bool corridor_reasoning = false;
+  // The high-level heuristic, none | dg | wdg (EcbsOptions::heuristic; docs/ECBS.md gives the
+  // measurements behind the default).
+  HighLevelHeuristic heuristic = HighLevelHeuristic::kNone;
 };
 
 // Reads {budget: {iterations, time_limit_s}, w, fallback_window, fallback_after,
-// target_reasoning, corridor_reasoning}.
+// target_reasoning, corridor_reasoning, heuristic}.
 EcbsParams read_ecbs_params(ParamReader& reader);
 
 class EcbsPlanner : public Planner {
