@@ -2,21 +2,23 @@
 # Side by side with the public solvers (issue 11): runs `m2m plan` (PBS with each low level, ecbs,
 # pp) and the public PBS / EECBS (Jiaoyang-Li/PBS and Jiaoyang-Li/EECBS, built outside the repo)
 # on the same instances, interleaved, and appends one CSV row per run:
-# class,instance,planner,success,seconds,soc,lower_bound.
+# class,instance,planner,success,seconds,soc,lower_bound,nodes.
 #   scripts/pbs_side_by_side.sh M2M REF_PBS INST_DIR OUT.csv SECONDS COUNT PLANNERS CLASS...
 # CLASS is MAP_STEM-N with INST_DIR/MAP_STEM.map and INST_DIR/MAP_STEM-N-i.scen from `m2m scen`;
 # PLANNERS is a comma list of sipp, astar (our PBS and its low level), ecbs, pp (our planners at
 # their defaults; ecbs w = 1.2; ecbs-none, ecbs-target, ecbs-corridor, ecbs-both: ecbs with those
-# of its target / corridor reasoning switches on), ref (the public PBS, REF_PBS) and eecbs (the
+# of its target / corridor reasoning switches on; ecbs-dg, ecbs-wdg: ecbs with that high-level
+# heuristic, target reasoning on), ref (the public PBS, REF_PBS) and eecbs (the
 # public EECBS driver, the binary in $EECBS, its defaults: w = 1.2). Ours runs on the .map file written by `m2m scen`
 # as layout / map spec (the public solvers read INST_DIR/MAP_STEM.map, the same cells).
 # Times are CPU times, so that a loaded machine does not skew the ratio: ours = m2m plan's
 # cpu_ms, the plan call's (lazy distance rows included); the public solvers = their own reported
-# runtime (clock(), their heuristics / preprocessing excluded). lower_bound: ecbs and eecbs only.
+# runtime (clock(), their heuristics / preprocessing excluded). lower_bound: ecbs and eecbs only;
+# nodes: high-level nodes expanded (ours and eecbs).
 set -euo pipefail
 m2m=$1 ref=$2 dir=$3 out=$4 secs=$5 count=$6 planners=$7
 shift 7
-[ -f "$out" ] || echo "class,instance,planner,success,seconds,soc,lower_bound" >"$out"
+[ -f "$out" ] || echo "class,instance,planner,success,seconds,soc,lower_bound,nodes" >"$out"
 for cls in "$@"; do
   stem=${cls%-*} n=${cls##*-}
   spec=$stem
@@ -24,7 +26,7 @@ for cls in "$@"; do
   for i in $(seq 1 "$count"); do
     scen=$dir/$cls-$i.scen
     for p in ${planners//,/ }; do
-      lb=
+      lb= nodes=
       if [ "$p" = ref ]; then
         line=$(cd "$dir" && timeout $((secs + 30)) "$ref" -m "$stem.map" -a "$scen" -k "$n" \
           -t "$secs" 2>/dev/null | grep -E "Succeed|Timeout|No solutions|Nodesout" || true)
@@ -39,7 +41,7 @@ for cls in "$@"; do
         (cd "$dir" && timeout $((secs + 30)) "$EECBS" -m "$stem.map" -a "$scen" -k "$n" \
           -t "$secs" --suboptimality=1.2 -s 0 -o "$stats" >/dev/null 2>&1) || true
         # Its stats row: runtime, 4 counters, solution cost (< 0 when unsolved), min f value, ...
-        IFS=, read -r t _ _ _ _ soc lb _ < <(sed -n 2p "$stats" 2>/dev/null) || true
+        IFS=, read -r t nodes _ _ _ soc lb _ < <(sed -n 2p "$stats" 2>/dev/null) || true
         rm -f "$stats"
         ok=0
         [ -n "${soc:-}" ] && [ "${soc%%.*}" -ge 0 ] && ok=1
@@ -51,6 +53,7 @@ for cls in "$@"; do
           ecbs-target) args=(--planner ecbs -p "{target_reasoning: true, corridor_reasoning: false}") ;;
           ecbs-corridor) args=(--planner ecbs -p "{target_reasoning: false, corridor_reasoning: true}") ;;
           ecbs-both) args=(--planner ecbs -p "{target_reasoning: true, corridor_reasoning: true}") ;;
+          ecbs-dg | ecbs-wdg) args=(--planner ecbs -p "{heuristic: ${p#ecbs-}}") ;;
           *) args=(--planner "$p") ;;
         esac
         line=$(timeout $((secs + 30)) "$m2m" plan "$spec" "$scen" -t "$secs" "${args[@]}" \
@@ -59,10 +62,11 @@ for cls in "$@"; do
         ms=$(sed -n 's/.*cpu_ms=\([0-9.e+-]*\).*/\1/p' <<<"$line")
         soc=$(sed -n 's/.*soc=\([0-9]*\).*/\1/p' <<<"$line")
         lb=$(sed -n 's/.*lower_bound=\([0-9]*\).*/\1/p' <<<"$line")
+        nodes=$(sed -n 's/.* nodes=\([0-9]*\).*/\1/p' <<<"$line")
         t=$(awk "BEGIN{print ${ms:-0}/1000}")
         ok=${ok:-0}
       fi
-      echo "$cls,$i,$p,$ok,${t:-0},$soc,$lb" >>"$out"
+      echo "$cls,$i,$p,$ok,${t:-0},$soc,$lb,$nodes" >>"$out"
       tail -1 "$out"
     done
   done
