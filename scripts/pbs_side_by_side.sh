@@ -14,7 +14,8 @@
 # Times are CPU times, so that a loaded machine does not skew the ratio: ours = m2m plan's
 # cpu_ms, the plan call's (lazy distance rows included); the public solvers = their own reported
 # runtime (clock(), their heuristics / preprocessing excluded). lower_bound: ecbs and eecbs only;
-# nodes: high-level nodes expanded (ours and eecbs).
+# nodes: high-level nodes expanded (ours and eecbs). ECBS_W (environment) sets w for every ecbs*
+# planner of ours (default: the planner's, 1.2); the public EECBS keeps 1.2.
 set -euo pipefail
 m2m=$1 ref=$2 dir=$3 out=$4 secs=$5 count=$6 planners=$7
 shift 7
@@ -56,6 +57,9 @@ for cls in "$@"; do
           ecbs-dg | ecbs-wdg) args=(--planner ecbs -p "{heuristic: ${p#ecbs-}}") ;;
           *) args=(--planner "$p") ;;
         esac
+        if [[ $p == ecbs* && -n ${ECBS_W:-} ]]; then  # ECBS_W (environment): ecbs's w
+          if [ ${#args[@]} = 4 ]; then args[3]="{w: $ECBS_W, ${args[3]#\{}"; else args+=(-p "{w: $ECBS_W}"); fi
+        fi
         line=$(timeout $((secs + 30)) "$m2m" plan "$spec" "$scen" -t "$secs" "${args[@]}" \
           2>/dev/null || true)
         ok=$(sed -n 's/.*success=\([01]\).*/\1/p' <<<"$line")
