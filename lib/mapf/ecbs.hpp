@@ -79,6 +79,8 @@ struct EcbsOptions {
   // it): a node's LB becomes the sum of the robots' bounds plus the DG or WDG h of its conflicting
   // pairs. Full-horizon searches only (ignored in windowed mode). kNone: the plain sum.
   HighLevelHeuristic heuristic = HighLevelHeuristic::kNone;
+  // Expansions per two-robot search of the heuristic (DependencyGraphOptions::pair_nodes).
+  std::int64_t heuristic_pair_nodes = DependencyGraphOptions{}.pair_nodes;
 };
 
 PlanResult solve_ecbs(const PlanningProblem& problem, const Budget& budget,
