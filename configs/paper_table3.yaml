@@ -1,5 +1,6 @@
 # The paper's Table III: throughput on the 27x50 restricted map at 30%, 60% and 90% inventory
-# density, 40 robots, 8 simulated hours, 10 seeds, the paper's default budgets.
+# density, 40 robots, 8 simulated hours, 10 seeds, the paper's default budgets. The paper's three
+# methods; `central` at 30% is in Table II's file, at 90% in results/ablation/restricted.json.
 # Reproduce: build/bin/m2m run configs/paper_table3.yaml && build/bin/m2m tables results/paper/table3.json
 name: paper-table3
 output: results/paper/table3.json
@@ -9,7 +10,7 @@ sweep:
   map: [restricted]
   density: [0.3, 0.6, 0.9]
   agents: [40]
-  method: [lns-pbs, m2m-wsku, m2m, central]
+  method: [lns-pbs, m2m-wsku, m2m]
 planner: pbs
 tasks: {release_per_tick: 4, max_active: 120, skus: 30}
 paper:   # Table III, mean throughput (tasks/min)
