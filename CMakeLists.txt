@@ -171,6 +171,12 @@ add_test(NAME install_example
                  ${M2M_INSTRUMENTED})
 # About 40 s on an idle 2-core machine (three files to compile); the timeout allows for a loaded one.
 set_tests_properties(install_example PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS install)
+# The committed paper tables describe today's code: seed 1 of a few cells rerun in full, each run
+# within its cell's 95% CI (skipped, 77, in sanitizer builds). About 2 minutes of CPU.
+add_test(NAME paper_tables_check
+         COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_paper_tables.sh $<TARGET_FILE:m2m_cli>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/paper_tables_check ${M2M_INSTRUMENTED})
+set_tests_properties(paper_tables_check PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200 LABELS paper)
 # Every relative link of README.md and docs/*.md resolves, and every config they name validates.
 add_test(NAME docs_check
          COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/check_docs.py --m2m $<TARGET_FILE:m2m_cli>
