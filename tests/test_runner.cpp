@@ -233,7 +233,7 @@ TEST_CASE("A deliberately worse result fails the regression check", "[runner]") 
   CHECK_FALSE(check_against_baseline(failed, base, 0.03).passed);
 }
 
-TEST_CASE("--same-seeds checks a rerun seed by seed within the committed cell's CI", "[runner]") {
+TEST_CASE("The same-seeds check takes a rerun run by run within the committed cell's CI", "[runner]") {
   const SweepOutcome s = sweep(config(kSweep), "", 1);
   nlohmann::json base = s.document;
   // Cell rho = 0.3 gets 100 and 102 tasks/min: std sqrt(2), n = 2, so its 95% CI half-width is
