@@ -23,45 +23,47 @@ std::string table_key(const nlohmann::json& t) {
          " M=" + std::to_string(t["agents"].get<int>()) + " " + t["method"].get<std::string>();
 }
 
-// Failed and collided runs fail any check.
-void check_run_health(const nlohmann::json& results, CheckReport& report, int& failed) {
-  for (const auto& r : results["runs"]) {
-    if (r.value("status", "ok") != "ok") {
-      report.passed = false;
-      ++failed;
-      report.text += "FAIL run " + run_key(r) + " failed: " + r.value("error", "") + "\n";
-    }
-    if (r.value("collisions", 0) != 0) {
-      report.passed = false;
-      ++failed;
-      report.text += "FAIL run " + run_key(r) + " collided\n";
-    }
-  }
-}
+// A report line by line: each checked item passes or fails; the closing line counts them, in
+// the form CI runners read.
+struct Tally {
+  CheckReport report;
+  int passed = 0, failed = 0;
 
-std::string closing_line(int passed, int failed) {
-  // The closing line counts what was checked, in the form CI runners read.
-  return "check: " + std::to_string(passed) + " passed, " + std::to_string(failed) + " failed\n";
+  void add(bool ok, const std::string& line) {
+    report.text += line;
+    report.passed &= ok;
+    ++(ok ? passed : failed);
+  }
+  CheckReport finish() {
+    report.text +=
+        "check: " + std::to_string(passed) + " passed, " + std::to_string(failed) + " failed\n";
+    return report;
+  }
+};
+
+// Failed and collided runs fail any check.
+void check_run_health(const nlohmann::json& results, Tally& tally) {
+  for (const auto& r : results["runs"]) {
+    if (r.value("status", "ok") != "ok")
+      tally.add(false, "FAIL run " + run_key(r) + " failed: " + r.value("error", "") + "\n");
+    if (r.value("collisions", 0) != 0) tally.add(false, "FAIL run " + run_key(r) + " collided\n");
+  }
 }
 
 }  // namespace
 
 CheckReport check_against_baseline(const nlohmann::json& results, const nlohmann::json& baseline,
                                    double tolerance) {
-  CheckReport report;
-  std::string& out = report.text;
-  int passed = 0, failed = 0;
+  Tally tally;
   char line[512];
-  check_run_health(results, report, failed);
+  check_run_health(results, tally);
   std::map<std::string, nlohmann::json> now;
   for (const auto& t : results["tables"]) now[table_key(t)] = t;
   for (const auto& b : baseline["tables"]) {
     const std::string key = table_key(b);
     const auto it = now.find(key);
     if (it == now.end()) {
-      report.passed = false;
-      ++failed;
-      out += "FAIL " + key + ": missing from the results\n";
+      tally.add(false, "FAIL " + key + ": missing from the results\n");
       continue;
     }
     const double base = b["throughput_per_min"]["mean"].get<double>();
@@ -71,12 +73,9 @@ CheckReport check_against_baseline(const nlohmann::json& results, const nlohmann
     std::snprintf(line, sizeof line,
                   "%s %s: throughput %.3f -> %.3f tasks/min (%+.1f%%, tolerance -%.1f%%)\n",
                   ok ? "ok  " : "FAIL", key.c_str(), base, cur, 100 * change, 100 * tolerance);
-    out += line;
-    report.passed &= ok;
-    ++(ok ? passed : failed);
+    tally.add(ok, line);
   }
-  out += closing_line(passed, failed);
-  return report;
+  return tally.finish();
 }
 
 CheckReport check_same_seeds(const nlohmann::json& results, const nlohmann::json& baseline,
@@ -92,17 +91,14 @@ CheckReport check_same_seeds(const nlohmann::json& results, const nlohmann::json
   std::map<std::string, const nlohmann::json*> cells;
   for (const auto& t : baseline["tables"]) cells[table_key(t)] = &t;
 
-  CheckReport report;
-  int passed = 0, failed = 0;
-  check_run_health(results, report, failed);
+  Tally tally;
+  check_run_health(results, tally);
   char line[512];
   for (const auto& r : results["runs"]) {
     const std::string key = run_key(r);
     const auto it = base_runs.find(key);
     if (it == base_runs.end()) {
-      report.passed = false;
-      ++failed;
-      report.text += "FAIL " + key + ": not in " + baseline_name + "\n";
+      tally.add(false, "FAIL " + key + ": not in " + baseline_name + "\n");
       continue;
     }
     const nlohmann::json& cell = *cells.at(table_key(*it->second));
@@ -116,16 +112,13 @@ CheckReport check_same_seeds(const nlohmann::json& results, const nlohmann::json
     std::snprintf(line, sizeof line,
                   "%s %s: %.3f tasks/min, committed %.3f (%+.3f; the cell's 95%% CI +-%.3f)\n",
                   ok ? "ok  " : "FAIL", key.c_str(), cur, base, cur - base, half);
-    report.text += line;
-    report.passed &= ok;
-    ++(ok ? passed : failed);
+    tally.add(ok, line);
   }
-  if (results["runs"].empty()) {
-    report.passed = false;
-    report.text += "FAIL the results hold no runs\n";
+  if (results["runs"].empty()) {  // nothing was checked: not a pass (and no item to count)
+    tally.report.passed = false;
+    tally.report.text += "FAIL the results hold no runs\n";
   }
-  report.text += closing_line(passed, failed);
-  return report;
+  return tally.finish();
 }
 
 nlohmann::json merge_results(const std::vector<nlohmann::json>& parts,
