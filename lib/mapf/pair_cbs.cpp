@@ -10,13 +10,6 @@ namespace m2m {
 
 namespace {
 
-struct PairNode {
-  std::array<AgentConstraints, 2> constraints;
-  std::array<Path, 2> paths;
-  std::array<int, 2> lb{0, 0};
-  bool conflicting = false;
-};
-
 Cell at(const Path& p, int t) {
   return p[static_cast<std::size_t>(std::min<int>(t, static_cast<int>(p.size()) - 1))];
 }
@@ -29,6 +22,13 @@ struct PairConflict {
   int a = 0;
   Cell u = -1, v = -1;
   int t = 0;
+};
+
+struct PairNode {
+  std::array<AgentConstraints, 2> constraints;
+  std::array<Path, 2> paths;
+  std::array<int, 2> lb{0, 0};
+  PairConflict conflict;  // the one to split (kind kNone: the paths are conflict-free)
 };
 
 PairConflict first_conflict(const std::array<Path, 2>& p) {
@@ -78,9 +78,9 @@ PairCost PairCbs::solve(const std::array<Cell, 2>& starts, const std::array<Cell
     return true;
   };
   const auto push = [&](PairNode node) {
-    node.conflicting = first_conflict(node.paths).kind != PairConflict::Kind::kNone;
-    open.emplace(static_cast<long long>(node.lb[0]) + node.lb[1], node.conflicting,
-                 static_cast<int>(nodes.size()));
+    node.conflict = first_conflict(node.paths);
+    open.emplace(static_cast<long long>(node.lb[0]) + node.lb[1],
+                 node.conflict.kind != PairConflict::Kind::kNone, static_cast<int>(nodes.size()));
     nodes.push_back(std::move(node));
   };
 
@@ -108,7 +108,7 @@ PairCost PairCbs::solve(const std::array<Cell, 2>& starts, const std::array<Cell
     if ((dependence_only && cost > independent) || expanded >= node_budget) return out;
     open.erase(open.begin());
     ++expanded;
-    const PairConflict c = first_conflict(nodes[static_cast<std::size_t>(id)].paths);
+    const PairConflict c = nodes[static_cast<std::size_t>(id)].conflict;
     for (int side = 0; side < 2; ++side) {
       PairNode child = nodes[static_cast<std::size_t>(id)];
       int replanned = side;
