@@ -10,7 +10,8 @@
 // that very state (the problem and everything it points to are live inside the call; each
 // repetition starts from the same seeded RNG). The warm-up is not timed.
 // `m2m@a_initial` is m2m with 0 LNS iterations (A_initial alone; its own warm-up, so its state
-// differs slightly from m2m's).
+// differs slightly from m2m's); a label ending in kN (`m2m@k16`, `m2m@a_initial_k16`) adds the
+// candidate bound `candidates: N` (alloc/candidate_bound.hpp), also with its own warm-up.
 // Counters: mean_ms / min_ms per call (wall; the CPU column is the figure on a loaded machine),
 // the state's free tasks and distinct start cells.
 #include <benchmark/benchmark.h>
@@ -101,12 +102,19 @@ void live_allocate(benchmark::State& state, const std::string& method, int robot
   PlannerRegistry planners("planner");
   register_builtin_allocators(allocators);
   register_builtin_planners(planners);
-  // The sweep's budget, for the methods that take one; "m2m@a_initial" is m2m without LNS
-  // iterations (A_initial alone), so that the two halves of a call can be told apart.
-  const bool a_initial = method == "m2m@a_initial";
-  const std::string base = a_initial ? "m2m" : method;
+  // The sweep's budget, for the methods that take one. Labels: "a_initial" for 0 LNS iterations
+  // (A_initial alone, so that the two halves of a call can be told apart) and a trailing "kN" for
+  // `candidates: N`, e.g. "m2m@a_initial_k16".
+  const std::size_t at = method.find('@');
+  const std::string base = method.substr(0, at);
+  const std::string label = at == std::string::npos ? "" : method.substr(at + 1);
+  const std::size_t k = label.rfind('k');
   YAML::Node params;
-  if (base != "central" && base != "nearest") params["budget"]["iterations"] = a_initial ? 0 : 100;
+  if (base != "central" && base != "nearest")
+    params["budget"]["iterations"] = label.starts_with("a_initial") ? 0 : 100;
+  if (k != std::string::npos && k + 1 < label.size() &&
+      label.find_first_not_of("0123456789", k + 1) == std::string::npos)
+    params["candidates"] = std::stoi(label.substr(k + 1));
   const std::unique_ptr<Allocator> inner = allocators.make(base, params, "bench", "methods." + base);
   const std::unique_ptr<Planner> planner =
       planners.make("pibt", YAML::Node(), "bench", "planner");
@@ -127,7 +135,8 @@ void live_allocate(benchmark::State& state, const std::string& method, int robot
 void register_all() {
   for (const int robots : {1000})
     for (const std::string method :
-         {"m2m", "m2m@a_initial", "m2m-wsku", "lns-pbs", "central", "nearest"})
+         {"m2m", "m2m@a_initial", "m2m@k4", "m2m@k16", "m2m@a_initial_k16", "m2m-wsku",
+          "m2m-wsku@k16", "m2m-wsku@a_initial_k16", "lns-pbs", "central", "nearest"})
       benchmark::RegisterBenchmark(
           ("Allocate/" + method + "/warehouse-20-40-10-2-1/" + std::to_string(robots) + "/live")
               .c_str(),

@@ -117,6 +117,10 @@ TEST_CASE("Method parameters are checked by name, type and range", "[config][err
                  Contains("takes no parameters"));
   CHECK_THAT(error_of("sweep: {method: [m2m]}\nmethods: {m2m: {lns_per_change: 0}}\n"),
              Contains("'methods.m2m.lns_per_change'") && Contains("[1, 1000000]"));
+  CHECK_THAT(error_of("sweep: {method: [m2m]}\nmethods: {m2m: {candidates: 0}}\n"),
+             Contains("'methods.m2m.candidates'") && Contains("[1, 1000000]"));
+  CHECK_THAT(error_of("sweep: {method: [lns-pbs]}\nmethods: {lns-pbs: {candidates: 8}}\n"),
+             Contains("unknown key 'methods.lns-pbs.candidates'"));
   CHECK_THAT(error_of("sweep: {method: [nearest]}\nmethods: {nearest: {order: first}}\n"),
              Contains("'methods.nearest.order'") && Contains("global, robot"));
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "alloc/candidate_bound.hpp"
 #include "alloc/m2m_greedy.hpp"
 #include "alloc/m2m_warm_start.hpp"
 
@@ -21,6 +22,7 @@ M2mParams read_m2m_params(ParamReader& reader, bool wsku) {
   reader.read("budget", p.budget);
   reader.read("incremental", p.incremental);
   reader.read("lns_per_change", p.lns_per_change, 1, 1000000);
+  reader.read("candidates", p.candidates, 1, 1000000);
   if (wsku) {
     reader.read("w_b", p.w_b, 0.0, 1e9);
     reader.read("w_s", p.w_s, 0.0, 1e9);
@@ -33,8 +35,13 @@ CostWeights cost_weights(const M2mParams& params) {
   return {params.w_b, params.w_s, true};
 }
 
-Allocation allocate_m2m(const AllocationProblem& problem, const M2mParams& params,
+Allocation allocate_m2m(const AllocationProblem& full, const M2mParams& params,
                         const Budget& budget, Rng& rng, PreviousAllocation* previous) {
+  // The bounded problem has the same robots and tasks in the same order, so its allocation is
+  // one of `full`.
+  AllocationProblem bounded;
+  if (params.candidates > 0) bounded = bound_candidates(full, params.candidates);
+  const AllocationProblem& problem = params.candidates > 0 ? bounded : full;
   const CostModel model(problem, cost_weights(params));
   const GreedyContext context(model);
   LnsResult r;
@@ -93,7 +100,8 @@ void register_m2m_allocators(AllocatorRegistry& registry) {
   registry.add({"m2m",
                 "M2M (paper IV-A,B): decomposed greedy A_initial + LNS (Shaw removal, greedy "
                 "repair, simulated annealing) on travel cost; incremental: true starts each call "
-                "from the previous plan, lns_per_change LNS iterations per change",
+                "from the previous plan, lns_per_change LNS iterations per change; candidates: k keeps "
+                "each task group's g + k - 1 cells nearest to the task's other end",
                 [](ParamReader& r) { return make(r, false); }});
   registry.add({"m2m-wsku",
                 "M2M-wSKU (paper IV-C): M2M with the SKU-distribution cost term (pick clustered "

@@ -28,6 +28,9 @@ struct M2mParams {
   // at most lns_per_change LNS iterations per change (within the budget).
   bool incremental = false;
   int lns_per_change = 2;
+  // The candidate bound (candidate_bound.hpp): 0 = every cell of every set (the paper's), else
+  // each task group keeps the g + k - 1 cells of each set nearest to the task's other end.
+  int candidates = 0;
   // M2M-wSKU only.
   bool wsku = false;
   double w_b = 1.0;
