@@ -1,34 +1,45 @@
 #!/usr/bin/python3
-"""Throughput and simulation speed against fleet size, one line per (map, planner, method).
+"""Throughput, simulation speed and allocation time against fleet size: one row of panels per
+(map, planner), one line per method.
 
 Usage: /usr/bin/python3 scripts/plot_scale.py RESULTS.json [RESULTS.json ...] OUT.png
 
-Reads every run of the given results files (schema m2m.results.v1), averages the seeds of each
-(map, planner, method, agents) and draws two panels: throughput (tasks per simulated minute) and ticks
-per second of wall time, both against the number of robots. Needs Debian's python3-matplotlib
-(scripts/setup.sh --plots). Prints the table it plots.
+Reads every run of the given results files (schema m2m.results.v1) and draws, for each (map,
+planner, density), three panels against the number of robots: throughput (tasks per simulated
+minute, mean and 95% t-interval over the seeds), ticks per second of wall time and the mean
+allocation time per call (both log scale, means over the seeds). Needs Debian's
+python3-matplotlib (scripts/setup.sh --plots). Prints the table it plots.
 """
 import json
+import math
+import statistics
 import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-
+from matplotlib.ticker import NullFormatter, ScalarFormatter  # noqa: E402
 
 COLOURS = {"nearest": "tab:blue", "central": "tab:green", "m2m": "tab:red", "m2m-wsku": "tab:purple",
            "lns-pbs": "tab:orange"}
 STYLES = ["-", "--", ":", "-."]
-MARKERS = {"pibt": "o", "pbs": "s", "ecbs": "^", "pp": "v"}
+# Two-sided 95% quantiles of Student's t by degrees of freedom (1..10), as m2m tables uses.
+T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228]
 
 
-def main():
-    if len(sys.argv) < 3:
-        sys.exit(__doc__)
-    *inputs, out = sys.argv[1:]
-    points = {}  # (map, planner, method) -> agents -> [(throughput, ticks_per_s)]
-    for path in inputs:
+def half_width(values):
+    n = len(values)
+    if n < 2:
+        return 0.0
+    t = T95[n - 2] if n - 2 < len(T95) else 1.96
+    return t * statistics.stdev(values) / math.sqrt(n)
+
+
+def load(paths):
+    """(map, planner, density) -> method -> agents -> [(throughput, ticks/s, alloc ms)]"""
+    points = {}
+    for path in paths:
         with open(path) as f:
             doc = json.load(f)
         if doc.get("schema") != "m2m.results.v1":
@@ -37,41 +48,60 @@ def main():
             if r.get("status") != "ok":
                 continue
             speed = r["ticks"] / r["wall_time_s"] if r.get("wall_time_s") else float("nan")
-            map_name = r["map"].rsplit("/", 1)[-1].removesuffix(".map")
-            key = (map_name, r["planner"], r["method"])
-            points.setdefault(key, {}).setdefault(r["agents"], []).append(
-                (r["throughput_per_min"], speed)
-            )
-    sorted_maps = sorted({k[0] for k in points})
-    fig, (ax_t, ax_s) = plt.subplots(1, 2, figsize=(12, 6))
-    print("map planner method agents throughput_per_min ticks_per_s")
-    for (map_name, planner, method), by_agents in sorted(points.items()):
-        agents = sorted(by_agents)
-        thr = [sum(p[0] for p in by_agents[a]) / len(by_agents[a]) for a in agents]
-        spd = [sum(p[1] for p in by_agents[a]) / len(by_agents[a]) for a in agents]
-        for a, t, s in zip(agents, thr, spd):
-            print(f"{map_name} {planner} {method} {a} {t:.2f} {s:.2f}")
-        label = f"{method} + {planner}, {map_name}"
-        # Colour by method, line style by map, marker by planner: 11 lines stay tellable.
-        style = dict(
-            color=COLOURS.get(method, "grey"),
-            linestyle=STYLES[sorted_maps.index(map_name) % len(STYLES)],
-            marker=MARKERS.get(planner, "x"),
-            label=label,
-        )
-        ax_t.plot(agents, thr, **style)
-        ax_s.plot(agents, spd, **style)
-    ax_t.set_xlabel("robots")
-    ax_t.set_ylabel("throughput (tasks / simulated min)")
-    ax_s.set_xlabel("robots")
-    ax_s.set_ylabel("ticks / s (wall)")
-    ax_s.set_yscale("log")
-    for ax in (ax_t, ax_s):
-        ax.grid(True, alpha=0.3)
-    handles, labels = ax_t.get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize="small")
-    fig.tight_layout(rect=(0, 0.2, 1, 1))
-    fig.savefig(out, dpi=120)
+            alloc = r.get("alloc_time_s", {}).get("mean")
+            alloc_ms = alloc * 1e3 if alloc is not None else float("nan")
+            panel = (r["map"].rsplit("/", 1)[-1].removesuffix(".map"), r["planner"], r["density"])
+            points.setdefault(panel, {}).setdefault(r["method"], {}).setdefault(
+                r["agents"], []).append((r["throughput_per_min"], speed, alloc_ms))
+    return points
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    *inputs, out = sys.argv[1:]
+    points = load(inputs)
+    panels = sorted(points)
+    fig, axes = plt.subplots(len(panels), 3, figsize=(15, 4.2 * len(panels)), squeeze=False)
+    print("map planner density method agents seeds throughput_per_min ci95 ticks_per_s alloc_ms")
+    for row, panel in enumerate(panels):
+        ax_t, ax_s, ax_a = axes[row]
+        seen = {}  # base method -> its variants drawn so far: colour by method, style by variant
+        for method, by_agents in sorted(points[panel].items()):
+            base = method.split("@", 1)[0]
+            style = STYLES[seen.get(base, 0) % len(STYLES)]
+            seen[base] = seen.get(base, 0) + 1
+            agents = sorted(by_agents)
+            thr, ci, spd, alloc = [], [], [], []
+            for a in agents:
+                runs = by_agents[a]
+                thr.append(statistics.fmean(p[0] for p in runs))
+                ci.append(half_width([p[0] for p in runs]))
+                spd.append(statistics.fmean(p[1] for p in runs))
+                alloc.append(statistics.fmean(p[2] for p in runs))
+                print(f"{panel[0]} {panel[1]} {panel[2]} {method} {a} {len(runs)} {thr[-1]:.2f} "
+                      f"{ci[-1]:.2f} {spd[-1]:.2f} {alloc[-1]:.3f}")
+            kw = dict(color=COLOURS.get(base, "grey"), linestyle=style, marker="o", label=method)
+            ax_t.errorbar(agents, thr, yerr=ci, capsize=3, **kw)
+            ax_s.plot(agents, spd, **kw)
+            ax_a.plot(agents, alloc, **kw)
+        title = f"{panel[0]}, {panel[1]}, fill {panel[2]:g}"
+        fleet = sorted({a for by_agents in points[panel].values() for a in by_agents})
+        for ax, ylabel in ((ax_t, "throughput (tasks / simulated min)"), (ax_s, "ticks / s (wall)"),
+                           (ax_a, "allocation, ms a call (mean)")):
+            ax.set_title(title, fontsize="medium")
+            ax.set_xlabel("robots")
+            ax.set_ylabel(ylabel)
+            ax.set_xscale("log")
+            ax.set_xticks(fleet)  # the fleet sizes run, as plain numbers
+            ax.xaxis.set_major_formatter(ScalarFormatter())
+            ax.xaxis.set_minor_formatter(NullFormatter())
+            ax.grid(True, alpha=0.3)
+        ax_s.set_yscale("log")
+        ax_a.set_yscale("log")
+        ax_t.legend(fontsize="small")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
 
 
 if __name__ == "__main__":
