@@ -1,5 +1,5 @@
 #pragma once
-// The candidate bound (`candidates: k` of m2m and m2m-wsku; issue 23). At warehouse scale a task's
+// The candidate bound (`candidates: k` of m2m and m2m-wsku). At warehouse scale a task's
 // cell sets are large: an outbound task may start at any of the hundreds of slots holding its
 // SKU, an inbound one may end at any of thousands of empty storage cells. Every one of those cells
 // enters the M2M greedy (paper §IV-A) and every LNS repair re-opens them, which is most of a call's
