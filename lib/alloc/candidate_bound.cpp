@@ -1,74 +1,17 @@
 #include "alloc/candidate_bound.hpp"
 
 #include <algorithm>
-#include <array>
-#include <limits>
 #include <map>
+#include <optional>
 #include <utility>
+
+#include "grid/multi_source_bfs.hpp"
 
 namespace m2m {
 
 namespace {
 
-constexpr int kUnreached = std::numeric_limits<int>::max();
-
-// Breadth-first search from a set of cells on the 4-neighbour grid, the metric of DistanceTable.
-// `dist` is valid for the cells whose `seen` stamp is the current one.
-class MultiSourceBfs {
- public:
-  explicit MultiSourceBfs(const Grid& grid)
-      : grid_(grid),
-        seen_(static_cast<std::size_t>(grid.size()), 0),
-        dist_(static_cast<std::size_t>(grid.size()), 0) {}
-
-  // d(sources, c) for every cell c (kUnreached where no path exists).
-  std::vector<int> all_distances(const std::vector<Cell>& sources) {
-    run(sources, [](Cell, int) { return false; });
-    std::vector<int> out(static_cast<std::size_t>(grid_.size()), kUnreached);
-    for (std::size_t c = 0; c < out.size(); ++c)
-      if (seen_[c] == stamp_) out[c] = dist_[c];
-    return out;
-  }
-
-  // Visits cells in order of distance; `stop(c, d)` is asked at each visited cell, and once it
-  // says true the search ends after the cells at that same distance.
-  template <class Stop>
-  void run(const std::vector<Cell>& sources, Stop stop) {
-    ++stamp_;
-    queue_.clear();
-    for (const Cell s : sources) {
-      const auto u = static_cast<std::size_t>(s);
-      if (seen_[u] == stamp_) continue;
-      seen_[u] = stamp_;
-      dist_[u] = 0;
-      queue_.push_back(s);
-    }
-    int cutoff = kUnreached;
-    std::array<Cell, 4> nb;
-    for (std::size_t head = 0; head < queue_.size(); ++head) {
-      const Cell c = queue_[head];
-      const int d = dist_[static_cast<std::size_t>(c)];
-      if (d > cutoff) break;
-      if (stop(c, d) && cutoff == kUnreached) cutoff = d;
-      if (d >= cutoff) continue;
-      const int n = grid_.neighbors(c, nb);
-      for (int i = 0; i < n; ++i) {
-        const auto u = static_cast<std::size_t>(nb[static_cast<std::size_t>(i)]);
-        if (seen_[u] == stamp_) continue;
-        seen_[u] = stamp_;
-        dist_[u] = d + 1;
-        queue_.push_back(nb[static_cast<std::size_t>(i)]);
-      }
-    }
-  }
-
- private:
-  const Grid& grid_;
-  std::vector<int> seen_;
-  std::vector<int> dist_;
-  std::vector<Cell> queue_;
-  int stamp_ = 0;
-};
+constexpr int kUnreached = MultiSourceBfs::kUnreached;
 
 // The `need` cells of `cells` (increasing) with least (key[i], cells[i]), in increasing order.
 std::vector<Cell> least(const std::vector<Cell>& cells, const std::vector<int>& key,
@@ -140,7 +83,8 @@ AllocationProblem bound_candidates(const AllocationProblem& problem, int k) {
   for (const FreeTaskView& t : problem.tasks) ++group_size[{t.start_set, t.destination_set}];
 
   const Grid& grid = *problem.grid;
-  MultiSourceBfs bfs(grid);
+  std::optional<MultiSourceBfs> bfs;  // its grid-sized arrays only when a ranking searches
+  const auto search = [&]() -> MultiSourceBfs& { return bfs ? *bfs : bfs.emplace(grid); };
   std::map<int, std::vector<int>> to_set;       // set -> d(set, c) for every cell c
   std::map<int, std::vector<char>> membership;  // set -> is c in it
   std::map<int, int> kept;                      // an unbounded set's index in out.cell_sets
@@ -178,7 +122,7 @@ AllocationProblem bound_candidates(const AllocationProblem& problem, int k) {
         key = min_distances_by_rows(dist, starts, dests);
       } else {
         auto it = to_set.find(d);
-        if (it == to_set.end()) it = to_set.emplace(d, bfs.all_distances(dests)).first;
+        if (it == to_set.end()) it = to_set.emplace(d, search().all_distances(dests)).first;
         for (const Cell p : starts) key.push_back(it->second[static_cast<std::size_t>(p)]);
       }
       kept_starts = least(starts, key, need);
@@ -199,7 +143,7 @@ AllocationProblem bound_candidates(const AllocationProblem& problem, int k) {
         for (const Cell q : dests) in[static_cast<std::size_t>(q)] = 1;
         it = membership.emplace(d, std::move(in)).first;
       }
-      d_out = add(nearest_by_search(bfs, kept_starts, dests, it->second, need));
+      d_out = add(nearest_by_search(search(), kept_starts, dests, it->second, need));
     }
     bounded[sets] = {s_out, d_out};
   }

@@ -1,34 +1,26 @@
 #include "sim/service_rate_bound.hpp"
 
 #include <algorithm>
-#include <array>
 #include <vector>
+
+#include "grid/multi_source_bfs.hpp"
 
 namespace m2m {
 
 namespace {
 
-// Shortest distance from any station to any storage cell: one BFS from all stations at once.
+// Shortest distance from any station to any storage cell: one search from all stations at once,
+// which ends at the first storage cell it reaches (0 when none is reachable).
 int shortest_station_storage_trip(const Grid& grid) {
-  std::vector<int> dist(static_cast<std::size_t>(grid.size()), -1);
   std::vector<char> storage(static_cast<std::size_t>(grid.size()), 0);
   for (const Cell c : grid.storage) storage[static_cast<std::size_t>(c)] = 1;
-  std::vector<Cell> queue(grid.stations.begin(), grid.stations.end());
-  for (const Cell c : queue) dist[static_cast<std::size_t>(c)] = 0;
-  std::array<Cell, 4> nb;
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const Cell c = queue[head];
-    const int d = dist[static_cast<std::size_t>(c)];
-    if (storage[static_cast<std::size_t>(c)]) return d;  // BFS order: the first is the nearest
-    const int k = grid.neighbors(c, nb);
-    for (int i = 0; i < k; ++i) {
-      int& e = dist[static_cast<std::size_t>(nb[i])];
-      if (e >= 0) continue;
-      e = d + 1;
-      queue.push_back(nb[i]);
-    }
-  }
-  return 0;
+  int trip = 0;
+  MultiSourceBfs(grid).run(grid.stations, [&](Cell c, int d) {
+    if (!storage[static_cast<std::size_t>(c)]) return false;
+    trip = d;
+    return true;
+  });
+  return trip;
 }
 
 }  // namespace
