@@ -8,7 +8,7 @@ Reads every run of the given results files (schema m2m.results.v1) and draws, fo
 planner, density), three panels against the number of robots: throughput (tasks per simulated
 minute, mean and 95% t-interval over the seeds), ticks per second of wall time and the mean
 allocation time per call (both log scale, means over the seeds). Needs Debian's
-python3-matplotlib (scripts/setup.sh --plots). Prints the table it plots.
+python3-matplotlib and python3-scipy (scripts/setup.sh --plots). Prints the table it plots.
 """
 import json
 import math
@@ -20,20 +20,18 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import NullFormatter, ScalarFormatter  # noqa: E402
+from scipy import stats  # noqa: E402
 
 COLOURS = {"nearest": "tab:blue", "central": "tab:green", "m2m": "tab:red", "m2m-wsku": "tab:purple",
            "lns-pbs": "tab:orange"}
 STYLES = ["-", "--", ":", "-."]
-# Two-sided 95% quantiles of Student's t by degrees of freedom (1..10), as m2m tables uses.
-T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228]
 
 
 def half_width(values):
     n = len(values)
     if n < 2:
         return 0.0
-    t = T95[n - 2] if n - 2 < len(T95) else 1.96
-    return t * statistics.stdev(values) / math.sqrt(n)
+    return stats.t.ppf(0.975, n - 1) * statistics.stdev(values) / math.sqrt(n)
 
 
 def load(paths):
