@@ -29,6 +29,9 @@ class ParamReader {
   void read(const std::string& key, Budget& value);
   // Declares `key` known (read by the caller through child()) and records its echo.
   void accept(const std::string& key, nlohmann::json echo_value);
+  // Declares `key` known without reading or echoing it: an optional key that is read (and
+  // echoed) only when given still appears in the unknown-key message's list.
+  void allow(const std::string& key) { known_.insert(key); }
   // Fails on every key not read. Call once, after the last read.
   void finish();
 
