@@ -30,7 +30,7 @@ std::vector<int> canonical(const AgentConstraints& c) {
   std::sort(from_time.begin(), from_time.end());
   for (const auto& [cell, t] : from_time) out.insert(out.end(), {cell, t});
   out.push_back(kEnd);
-  out.insert(out.end(), {c.finish_after, c.finish_by});
+  out.insert(out.end(), {c.finish_after, c.finish_by, c.visit_cell, c.visit_after});
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "mapf/corridor_reasoning.hpp"
+#include "mapf/dead_end_aisles.hpp"
 #include "mapf/dependency_graph.hpp"
 #include "mapf/focal_space_time_search.hpp"
 #include "mapf/plan_validation.hpp"
@@ -21,14 +22,17 @@ namespace {
 
 // kFinishAfter: the agent's rest at its goal `to` begins after t; kFinishBy: it begins at or
 // before t, so no other robot may be at `to` at any time >= t (a constraint on every robot);
-// kRange: the agent is not at `to` at any time in [t, t_end] (corridor reasoning).
+// kRange: the agent is not at `to` at any time in [t, t_end] (corridor reasoning); kEnterAfter:
+// the agent is at the junction `to` at some time >= t; kEnterBy: it is not at `to` from t on,
+// and robot `other` not from t - 1 on (aisle reasoning).
 struct Constraint {
-  enum class Kind { kVertex, kEdge, kFinishAfter, kFinishBy, kRange, kNone };  // kNone: a bypass
-  Kind kind = Kind::kVertex;
+  enum class Kind { kVertex, kEdge, kFinishAfter, kFinishBy, kRange, kEnterAfter, kEnterBy, kNone };
+  Kind kind = Kind::kVertex;  // kNone: a bypass
   int agent = -1;
   Cell from = -1, to = -1;  // kEdge: from -> to; the others: `to` is the cell
   int t = 0;
-  int t_end = 0;  // kRange only
+  int t_end = 0;   // kRange only
+  int other = -1;  // kEnterBy only
 };
 
 struct Conflict {
@@ -81,6 +85,22 @@ Cell at_time(const Path& p, int t) {
   return p[static_cast<std::size_t>(std::min<int>(t, static_cast<int>(p.size()) - 1))];
 }
 
+// Whether path p is at cell c at some time >= t (it rests at its last cell from its end on).
+bool at_from(const Path& p, Cell c, int t) {
+  if (p.back() == c) return true;
+  for (std::size_t i = static_cast<std::size_t>(std::max(t, 0)); i < p.size(); ++i)
+    if (p[i] == c) return true;
+  return false;
+}
+
+// The time of p's last move from `junction` to `entrance` (its final entry into the aisle), or
+// -1 if it has none.
+int final_entry(const Path& p, Cell junction, Cell entrance) {
+  for (std::size_t i = p.size(); i-- > 1;)
+    if (p[i] == entrance && p[i - 1] == junction) return static_cast<int>(i);
+  return -1;
+}
+
 class EcbsSearch {
  public:
   EcbsSearch(const PlanningProblem& problem, const Budget& budget, const EcbsOptions& options,
@@ -94,6 +114,9 @@ class EcbsSearch {
         // Full horizon only: the corridor argument needs collision-freedom at every time
         // (mapf/corridor_reasoning.hpp).
         corridor_(options.corridor_reasoning && options.window <= 0),
+        // Full horizon only: "y must have entered before x" holds for plans that are
+        // collision-free at every time.
+        aisle_(options.aisle_reasoning && options.window <= 0),
         // Full horizon only, like corridor reasoning: the two-robot searches solve the
         // full-horizon pair problem, which bounds no windowed plan's cost.
         heuristic_(options.window <= 0 ? options.heuristic : HighLevelHeuristic::kNone),
@@ -101,6 +124,7 @@ class EcbsSearch {
         window_(options.window > 0 ? options.window : std::numeric_limits<int>::max()),
         low_(*problem.grid, *problem.dist, options.low_level_order),
         corridors_(*problem.grid, *problem.dist),
+        aisles_(aisle_ ? std::optional<DeadEndAisles>(std::in_place, *problem.grid) : std::nullopt),
         pair_graph_(*problem.grid, *problem.dist,
                     DependencyGraphOptions{heuristic_, options.heuristic_pair_nodes}),
         soft_(problem.grid->size()),
@@ -272,6 +296,8 @@ class EcbsSearch {
   // robot crossing g split again).
   std::pair<Constraint, Constraint> split(const Conflict& c) {
     using K = Constraint::Kind;
+    if (aisle_)
+      if (auto cut = aisle_split(c.a, c.b)) return *cut;
     if (corridor_ && c.kind != Conflict::Kind::kTarget) {
       const auto cut = corridors_.split(c.a, *paths_[static_cast<std::size_t>(c.a)], c.b,
                                         *paths_[static_cast<std::size_t>(c.b)], c.u, c.v, c.t);
@@ -292,8 +318,44 @@ class EcbsSearch {
     return {{K::kFinishAfter, c.a, -1, c.u, c.t}, {K::kFinishBy, c.a, -1, c.u, c.t}};
   }
 
+  // The aisle split of robots a and b (EcbsOptions::aisle_reasoning): when their goals lie in
+  // one dead-end aisle, both start outside it, and the robot x with the shallower goal makes its
+  // final entry (at t) no later than the robot y with the deeper one. Why no solution is lost:
+  // at y's final entry x cannot be inside the aisle (it would be deeper than y, which never
+  // leaves again, and could never get past y to its shallower goal), so in every plan x's final
+  // entry comes after y's. Either x enters after t (it is at the junction J at some time >= t),
+  // or it enters by t (never at J from t on), and then y entered by t - 1 (never at J from t - 1
+  // on). The current plan breaks both: x is inside from t on, and y is at J at its final entry
+  // minus one, >= t - 1.
+  std::optional<std::pair<Constraint, Constraint>> aisle_split(int a, int b) const {
+    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+    const Cell ga = problem_.goals[ua], gb = problem_.goals[ub];
+    const int k = aisles_->aisle_of(ga);
+    if (k < 0 || aisles_->aisle_of(gb) != k || aisles_->aisle_of(problem_.starts[ua]) == k ||
+        aisles_->aisle_of(problem_.starts[ub]) == k)
+      return std::nullopt;
+    const bool a_shallower = aisles_->depth(ga) < aisles_->depth(gb);
+    const int x = a_shallower ? a : b, y = a_shallower ? b : a;
+    const DeadEndAisles::Aisle& aisle = aisles_->aisle(k);
+    const int tx =
+        final_entry(*paths_[static_cast<std::size_t>(x)], aisle.junction, aisle.entrance);
+    const int ty =
+        final_entry(*paths_[static_cast<std::size_t>(y)], aisle.junction, aisle.entrance);
+    if (tx < 1 || ty < 1 || tx > ty) return std::nullopt;  // y already enters first
+    using K = Constraint::Kind;
+    return std::pair{Constraint{K::kEnterAfter, x, -1, aisle.junction, tx},
+                     Constraint{K::kEnterBy, x, -1, aisle.junction, tx, 0, y}};
+  }
+
   // The robots whose path in paths_ violates `c`, the new constraint of a child.
   std::vector<int> violators(const Constraint& c) const {
+    if (c.kind == Constraint::Kind::kEnterBy) {
+      std::vector<int> out;
+      if (at_from(*paths_[static_cast<std::size_t>(c.agent)], c.to, c.t)) out.push_back(c.agent);
+      if (at_from(*paths_[static_cast<std::size_t>(c.other)], c.to, c.t - 1))
+        out.push_back(c.other);
+      return out;
+    }
     if (c.kind != Constraint::Kind::kFinishBy) return {c.agent};
     std::vector<int> out;
     for (int j = 0; j < n_; ++j) {
@@ -398,6 +460,11 @@ class EcbsSearch {
       }
       return;
     }
+    if (c.kind == Constraint::Kind::kEnterBy) {
+      if (a == c.agent) out.from_time.emplace_back(c.to, c.t);
+      if (a == c.other) out.from_time.emplace_back(c.to, c.t - 1);
+      return;
+    }
     if (c.agent != a) return;
     switch (c.kind) {
       case Constraint::Kind::kVertex:
@@ -415,6 +482,11 @@ class EcbsSearch {
       case Constraint::Kind::kRange:
         out.range.emplace_back(c.to, c.t, c.t_end);
         break;
+      case Constraint::Kind::kEnterAfter:
+        out.visit_cell = c.to;
+        out.visit_after = std::max(out.visit_after, c.t);
+        break;
+      case Constraint::Kind::kEnterBy:
       case Constraint::Kind::kNone:
         break;
     }
@@ -526,11 +598,12 @@ class EcbsSearch {
   const PlanningProblem& problem_;
   Budget budget_;
   double w_;
-  bool flex_, target_, corridor_;
+  bool flex_, target_, corridor_, aisle_;
   HighLevelHeuristic heuristic_;
   int n_, window_;
   FocalSpaceTimeSearch low_;
   CorridorReasoning corridors_;
+  std::optional<DeadEndAisles> aisles_;  // when aisle_
   DependencyGraph pair_graph_;
   ReservationTable soft_;
   ReservationTable fixed_;  // problem_.fixed: hard for every robot (PlanningProblem::fixed)

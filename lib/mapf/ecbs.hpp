@@ -28,6 +28,12 @@
 //  - corridor (EcbsOptions::corridor_reasoning): a vertex or swap conflict of two robots
 //    crossing a corridor in opposite directions: a not at the far end u1 during [0, ta] | b not
 //    at the far end u0 during [0, tb] (mapf/corridor_reasoning.hpp says why no solution is lost);
+//  - aisle (EcbsOptions::aisle_reasoning): robots x and y whose goals lie in one dead-end aisle,
+//    y's deeper, both starting outside it, can never pass each other inside it, so y's final
+//    entry must come before x's. When x's final entry (its last move from the junction J into
+//    the aisle, at time t in the current plan) is not after y's: x is at J at some time >= t
+//    (enters later) | x is not at J from t on and y not at J from t - 1 on (both entered by
+//    then, y first);
 //  - target, a rests at its goal g from t_a and b is at g at t >= t_a (target reasoning, Li et
 //    al., "Pairwise symmetry reasoning for MAPF search", AIJ 2021): a finishes after t (a length
 //    constraint) | a finishes by t, and then no robot may be at g at any time >= t (every robot
@@ -75,6 +81,10 @@ struct EcbsOptions {
   // corridor in opposite directions split on who crosses first, with range constraints on its
   // ends. Full-horizon searches only (ignored in windowed mode).
   bool corridor_reasoning = false;
+  // Aisle reasoning (mapf/dead_end_aisles.hpp; this code's own, docs/ECBS.md): two robots whose
+  // goals lie in one dead-end aisle, the deeper goal's robot entering last in the current plan,
+  // split on the shallower one's final entry time. Full-horizon searches only.
+  bool aisle_reasoning = false;
   // The high-level heuristic (mapf/dependency_graph.hpp; Li et al. IJCAI 2019, as EECBS uses
   // it): a node's LB becomes the sum of the robots' bounds plus the DG or WDG h of its conflicting
   // pairs. Full-horizon searches only (ignored in windowed mode). kNone: the plain sum.

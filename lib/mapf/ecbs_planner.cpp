@@ -16,6 +16,10 @@ EcbsParams read_ecbs_params(ParamReader& reader) {
               std::numeric_limits<std::int64_t>::max());
   reader.read("target_reasoning", p.target_reasoning);
   reader.read("corridor_reasoning", p.corridor_reasoning);
+  if (reader.has("aisle_reasoning"))
+    reader.read("aisle_reasoning", p.aisle_reasoning);
+  else
+    reader.allow("aisle_reasoning");
   std::string heuristic = high_level_heuristic_name(p.heuristic);
   reader.read("heuristic", heuristic, high_level_heuristic_names());
   p.heuristic = *high_level_heuristic_from_name(heuristic);
@@ -32,6 +36,7 @@ PlanResult EcbsPlanner::plan(const PlanningProblem& problem, const Budget& budge
   options.fallback_after = params_.fallback_after;
   options.target_reasoning = params_.target_reasoning;
   options.corridor_reasoning = params_.corridor_reasoning;
+  options.aisle_reasoning = params_.aisle_reasoning;
   options.heuristic = params_.heuristic;
   return solve_ecbs(problem, budget, options);
 }
@@ -41,7 +46,8 @@ void register_ecbs_planner(PlannerRegistry& registry) {
                 "Enhanced CBS (Barer et al. 2014), focal search at both levels, sum of costs <= "
                 "w x lower bound (w); symmetry reasoning (Li et al. AIJ 2021): target "
                 "conflicts split on the finish time (target_reasoning), opposite corridor "
-                "crossings on who goes first (corridor_reasoning); high-level heuristic "
+                "crossings on who goes first (corridor_reasoning), robots bound for one dead-end "
+                "aisle on who enters last (aisle_reasoning); high-level heuristic "
                 "none|dg|wdg (heuristic; Li et al. IJCAI 2019); optional lifelong fallback to a "
                 "conflict window (fallback_window, fallback_after)",
                 [](ParamReader& reader) -> std::unique_ptr<Planner> {

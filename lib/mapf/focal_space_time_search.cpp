@@ -125,21 +125,38 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
     earliest_finish = std::max(earliest_finish, busy + 1);
   }
   const int finish_by = constraints.finish_by;
+  const Cell visit = constraints.visit_cell;
+  const int visit_after = constraints.visit_after;
+  if (visit >= 0) {
+    last = std::max(last, visit_after);
+    // The visit is impossible when the cell is banned from a time <= visit_after on.
+    if (dist_(start, visit) == DistanceTable::kUnreachable ||
+        banned_from_[static_cast<std::size_t>(visit)] <= std::max(visit_after, 0))
+      return {};
+  }
   if (goal_banned || start_banned || banned_from_[static_cast<std::size_t>(start)] <= 0 ||
       earliest_finish > finish_by || dist_(start, goal) > finish_by)
     return {};
   const int merged = last + 1;
-  index_.reset(static_cast<std::uint64_t>(merged + 1) * cells * 2);
-  const auto key = [&](Cell c, int t, bool finish) {
-    return ((static_cast<std::uint64_t>(c) * static_cast<std::uint64_t>(merged + 1) +
-             static_cast<std::uint64_t>(std::min(t, merged)))
-            << 1) |
-           static_cast<std::uint64_t>(finish);
+  // Keys: (cell, time layer, finish) and, with a visit requirement only, the visited bit.
+  const int shift = visit >= 0 ? 2 : 1;
+  index_.reset((static_cast<std::uint64_t>(merged + 1) * cells) << shift);
+  const auto key = [&](Cell c, int t, bool finish, bool visited) {
+    const std::uint64_t k =
+        ((static_cast<std::uint64_t>(c) * static_cast<std::uint64_t>(merged + 1) +
+          static_cast<std::uint64_t>(std::min(t, merged)))
+         << 1) |
+        static_cast<std::uint64_t>(finish);
+    return shift == 1 ? k : k << 1 | static_cast<std::uint64_t>(visited);
   };
   const bool newest = order_ == FocalOrder::kOriginal;
-  const auto h = [&](Cell c, int t) {
-    return newest ? dist_(c, goal) : std::max(dist_(c, goal), earliest_finish - t);
+  const auto h = [&](Cell c, int t, bool visited) {
+    const int plain = newest ? dist_(c, goal) : std::max(dist_(c, goal), earliest_finish - t);
+    if (visited) return plain;
+    // Still to visit: there at a time >= visit_after, then on to the goal.
+    return std::max(plain, std::max(visit_after - t, dist_(c, visit)) + dist_(visit, goal));
   };
+  const auto meets_visit = [&](Cell c, int t) { return c == visit && t >= visit_after; };
   const auto allowed = [&](Cell from, Cell to, int t) {  // the step t -> t+1
     if (t + 1 >= banned_from_[static_cast<std::size_t>(to)]) return false;
     for (const auto& [lo, hi] : vertex_times_[static_cast<std::size_t>(to)])
@@ -156,11 +173,12 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
                : (soft.last_occupied(goal, ReservationTable::kForever - 1) > t ? 1 : 0);
   };
 
-  int f_min = h(start, 0);
+  const bool start_visited = visit < 0 || meets_visit(start, 0);
+  int f_min = h(start, 0, start_visited);
   bound_ = std::max(min_bound, static_cast<int>(std::floor(w * f_min + 1e-9)));
   int open_total = 0;
-  const auto add = [&](Cell c, int t, int f, int conflicts, int parent, bool finish) {
-    const std::uint64_t k = key(c, t, finish);
+  const auto add = [&](Cell c, int t, int f, int conflicts, int parent, bool finish, bool visited) {
+    const std::uint64_t k = key(c, t, finish, visited);
     int& index = *index_.slot(k);
     if (index >= 0) {
       Node& old = nodes_[static_cast<std::size_t>(index)];
@@ -179,14 +197,14 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
       old.closed = true;
     }
     index = static_cast<int>(nodes_.size());
-    nodes_.push_back({c, t, f, conflicts, parent, finish, false});
+    nodes_.push_back({c, t, f, conflicts, parent, finish, visited, false});
     ++open_total;
     open_node(static_cast<int>(nodes_.size()) - 1);
   };
-  if (start == goal && earliest_finish <= 0)
-    add(start, 0, 0, finish_conflicts(0), -1, true);
+  if (start == goal && earliest_finish <= 0 && start_visited)
+    add(start, 0, 0, finish_conflicts(0), -1, true, true);
   else
-    add(start, 0, f_min, 0, -1, false);
+    add(start, 0, f_min, 0, -1, false, start_visited);
 
   std::array<Cell, 4> nb;
   std::array<Cell, 5> next;
@@ -228,18 +246,22 @@ FocalPath FocalSpaceTimeSearch::find_path(Cell start, Cell goal,
     if ((local & 1023) == 0 && clock && clock->seconds() >= time_limit_s) break;
     const Cell cell = node.cell;
     const int t = node.t, conflicts = node.conflicts, nt = t + 1;
+    const bool visited = node.visited;
     const int k = successors(cell, nb, next);
     for (int i = 0; i < k; ++i) {
       const Cell c = next[static_cast<std::size_t>(i)];
-      if (!allowed(cell, c, t) || nt + dist_(c, goal) > finish_by) continue;
+      if (!allowed(cell, c, t)) continue;
+      const bool now_visited = visited || meets_visit(c, nt);
+      const int hc = h(c, nt, now_visited);
+      if (nt + hc > finish_by) continue;
       int nc = conflicts;
       if (!soft.empty() && nt <= conflict_horizon) {
         nc += soft.vertex_count(c, nt);
         if (c != cell) nc += soft.edge_count(cell, c, t);
       }
-      add(c, nt, nt + h(c, nt), nc, id, false);
-      if (c == goal && c != cell && nt >= earliest_finish)
-        add(c, nt, nt, nc + finish_conflicts(nt), id, true);
+      add(c, nt, nt + hc, nc, id, false, now_visited);
+      if (c == goal && c != cell && nt >= earliest_finish && now_visited)
+        add(c, nt, nt, nc + finish_conflicts(nt), id, true, true);
     }
   }
   expansions_ += local;

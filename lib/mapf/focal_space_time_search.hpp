@@ -16,7 +16,9 @@
 // finish at t only when no vertex or range constraint forbids the goal at t or later, t > every
 // `finish_after` and t <= `finish_by` (the two length constraints of a target conflict); a node
 // from which the goal is farther than `finish_by` allows is not generated. Finishing nodes
-// are their own search states, so a robot may still pass through its goal early.
+// are their own search states, so a robot may still pass through its goal early. A visit
+// requirement (`visit_cell` at a time >= `visit_after`) adds one bit to the state, whether it is
+// met yet; the robot may finish only once it is, and h counts the detour until then.
 //
 // `fixed` (PlanningProblem::fixed) holds paths of robots outside the search that are hard: no
 // vertex or swap conflict with them, and no finish at the goal while one of them visits it later
@@ -66,6 +68,11 @@ struct AgentConstraints {
   // The rest at the goal begins at or before this (target reasoning's other branch, Li et al.
   // AIJ 2021): paths that cannot reach the goal by then are pruned.
   int finish_by = std::numeric_limits<int>::max();
+  // The robot must be at `visit_cell` at some time >= `visit_after` (aisle reasoning,
+  // mapf/ecbs.hpp: with its goal in a dead-end aisle, its final entry comes after visit_after).
+  // visit_cell < 0: no such requirement.
+  Cell visit_cell = -1;
+  int visit_after = -1;
   const ReservationTable* fixed = nullptr;  // hard paths (above); null or empty: none
 };
 
@@ -94,8 +101,9 @@ class FocalSpaceTimeSearch {
     int f;
     int conflicts;
     int parent;
-    bool finish;  // the robot rests at the goal from t
-    bool closed;  // expanded, or replaced by an earlier-t node of the same merged state
+    bool finish;   // the robot rests at the goal from t
+    bool visited;  // the path has met the visit requirement (or there is none)
+    bool closed;   // expanded, or replaced by an earlier-t node of the same merged state
   };
   struct FocalItem {
     int conflicts, f, t, node;
