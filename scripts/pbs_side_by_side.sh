@@ -8,7 +8,9 @@
 # PLANNERS is a comma list of sipp, astar (our PBS and its low level), ecbs, pp (our planners at
 # their defaults; ecbs w = 1.2; ecbs-none, ecbs-target, ecbs-corridor, ecbs-both: ecbs with those
 # of its target / corridor reasoning switches on; ecbs-dg, ecbs-wdg: ecbs with that high-level
-# heuristic, target reasoning on), ref (the public PBS, REF_PBS) and eecbs (the
+# heuristic, target reasoning on; ecbs-aisle: aisle reasoning on beside target reasoning,
+# ecbs-aisle-only: aisle reasoning alone, ecbs-aisle-wdg: aisle reasoning and the WDG
+# heuristic), ref (the public PBS, REF_PBS) and eecbs (the
 # public EECBS driver, the binary in $EECBS, its defaults: w = 1.2). Ours runs on the .map file written by `m2m scen`
 # as layout / map spec (the public solvers read INST_DIR/MAP_STEM.map, the same cells).
 # Times are CPU times, so that a loaded machine does not skew the ratio: ours = m2m plan's
@@ -55,6 +57,9 @@ for cls in "$@"; do
           ecbs-corridor) args=(--planner ecbs -p "{target_reasoning: false, corridor_reasoning: true}") ;;
           ecbs-both) args=(--planner ecbs -p "{target_reasoning: true, corridor_reasoning: true}") ;;
           ecbs-dg | ecbs-wdg) args=(--planner ecbs -p "{heuristic: ${p#ecbs-}}") ;;
+          ecbs-aisle) args=(--planner ecbs -p "{aisle_reasoning: true}") ;;
+          ecbs-aisle-only) args=(--planner ecbs -p "{target_reasoning: false, aisle_reasoning: true}") ;;
+          ecbs-aisle-wdg) args=(--planner ecbs -p "{aisle_reasoning: true, heuristic: wdg}") ;;
           *) args=(--planner "$p") ;;
         esac
         if [[ $p == ecbs* && -n ${ECBS_W:-} ]]; then  # ECBS_W (environment): ecbs's w
