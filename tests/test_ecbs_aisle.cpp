@@ -197,7 +197,7 @@ TEST_CASE(
           changed += plain.nodes != r.nodes ? 1 : 0;
         }
   }
-  // Seed 31 gives 749 solved runs of 960, 66 instances with two goals in one aisle, and 73 runs
+  // Seed 31 gives 749 solved runs of 960, 66 instances with two goals in one aisle, and 30 runs
   // whose search the split changed.
   CHECK(solved >= 700);       // of the runs (8 per instance)
   CHECK(shared_aisle >= 60);  // instances with two goals in one aisle

@@ -320,13 +320,15 @@ class EcbsSearch {
 
   // The aisle split of robots a and b (EcbsOptions::aisle_reasoning): when their goals lie in
   // one dead-end aisle, both start outside it, and the robot x with the shallower goal makes its
-  // final entry (at t) no later than the robot y with the deeper one. Why no solution is lost:
-  // at y's final entry x cannot be inside the aisle (it would be deeper than y, which never
-  // leaves again, and could never get past y to its shallower goal), so in every plan x's final
-  // entry comes after y's. Either x enters after t (it is at the junction J at some time >= t),
-  // or it enters by t (never at J from t on), and then y entered by t - 1 (never at J from t - 1
-  // on). The current plan breaks both: x is inside from t on, and y is at J at its final entry
-  // minus one, >= t - 1.
+  // final entry (its last move from the junction J into the aisle) no later than the robot y
+  // with the deeper one, at t <= y's final entry t_y. Why no solution is lost: at y's final
+  // entry x cannot be inside the aisle (it would be deeper than y, which never leaves again, and
+  // could never get past y to its shallower goal), so in every plan x's final entry comes after
+  // y's. Either x enters after t_y (it is at J at some time >= t_y), or it enters by t_y (never
+  // at J from t_y on), and then y entered by t_y - 1 (never at J from t_y - 1 on). The current
+  // plan breaks both: x is inside from t <= t_y on, and y is at J at t_y - 1. Splitting on t_y
+  // rather than t sends x behind y's current entry in one split: on t, x's entry moved by one
+  // step per split (27x50 / 40, seed 11 #1: 38 nodes on t, 11 on t_y).
   std::optional<std::pair<Constraint, Constraint>> aisle_split(int a, int b) const {
     const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
     const Cell ga = problem_.goals[ua], gb = problem_.goals[ub];
@@ -343,8 +345,8 @@ class EcbsSearch {
         final_entry(*paths_[static_cast<std::size_t>(y)], aisle.junction, aisle.entrance);
     if (tx < 1 || ty < 1 || tx > ty) return std::nullopt;  // y already enters first
     using K = Constraint::Kind;
-    return std::pair{Constraint{K::kEnterAfter, x, -1, aisle.junction, tx},
-                     Constraint{K::kEnterBy, x, -1, aisle.junction, tx, 0, y}};
+    return std::pair{Constraint{K::kEnterAfter, x, -1, aisle.junction, ty},
+                     Constraint{K::kEnterBy, x, -1, aisle.junction, ty, 0, y}};
   }
 
   // The robots whose path in paths_ violates `c`, the new constraint of a child.
