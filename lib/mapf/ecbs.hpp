@@ -31,8 +31,8 @@
 //  - aisle (EcbsOptions::aisle_reasoning): robots x and y whose goals lie in one dead-end aisle,
 //    y's deeper, both starting outside it, can never pass each other inside it, so y's final
 //    entry must come before x's. When x's final entry (its last move from the junction J into
-//    the aisle, at time t in the current plan) is not after y's: x is at J at some time >= t
-//    (enters later) | x is not at J from t on and y not at J from t - 1 on (both entered by
+//    the aisle) is not after y's, at t_y in the current plan: x is at J at some time >= t_y
+//    (enters later) | x is not at J from t_y on and y not at J from t_y - 1 on (both entered by
 //    then, y first);
 //  - target, a rests at its goal g from t_a and b is at g at t >= t_a (target reasoning, Li et
 //    al., "Pairwise symmetry reasoning for MAPF search", AIJ 2021): a finishes after t (a length
