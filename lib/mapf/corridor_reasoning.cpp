@@ -3,20 +3,14 @@
 #include <algorithm>
 #include <array>
 
+#include "mapf/plan_validation.hpp"
+
 namespace m2m {
 
 namespace {
 
 Cell at_time(const Path& p, int t) {
   return p[static_cast<std::size_t>(std::clamp<int>(t, 0, static_cast<int>(p.size()) - 1))];
-}
-
-// Whether `p` is at `c` at some time in [lo, hi] (it rests at its last cell from the end on).
-bool visits(const Path& p, Cell c, int lo, int hi) {
-  const int end = static_cast<int>(p.size()) - 1;
-  for (int t = std::max(lo, 0); t <= std::min(hi, end); ++t)
-    if (p[static_cast<std::size_t>(t)] == c) return true;
-  return hi > end && p.back() == c;
 }
 
 }  // namespace

@@ -85,14 +85,6 @@ Cell at_time(const Path& p, int t) {
   return p[static_cast<std::size_t>(std::min<int>(t, static_cast<int>(p.size()) - 1))];
 }
 
-// Whether path p is at cell c at some time >= t (it rests at its last cell from its end on).
-bool at_from(const Path& p, Cell c, int t) {
-  if (p.back() == c) return true;
-  for (std::size_t i = static_cast<std::size_t>(std::max(t, 0)); i < p.size(); ++i)
-    if (p[i] == c) return true;
-  return false;
-}
-
 // The time of p's last move from `junction` to `entrance` (its final entry into the aisle), or
 // -1 if it has none.
 int final_entry(const Path& p, Cell junction, Cell entrance) {
@@ -353,20 +345,19 @@ class EcbsSearch {
   std::vector<int> violators(const Constraint& c) const {
     if (c.kind == Constraint::Kind::kEnterBy) {
       std::vector<int> out;
-      if (at_from(*paths_[static_cast<std::size_t>(c.agent)], c.to, c.t)) out.push_back(c.agent);
-      if (at_from(*paths_[static_cast<std::size_t>(c.other)], c.to, c.t - 1))
+      constexpr int kAlways = std::numeric_limits<int>::max();
+      if (visits(*paths_[static_cast<std::size_t>(c.agent)], c.to, c.t, kAlways))
+        out.push_back(c.agent);
+      if (visits(*paths_[static_cast<std::size_t>(c.other)], c.to, c.t - 1, kAlways))
         out.push_back(c.other);
       return out;
     }
     if (c.kind != Constraint::Kind::kFinishBy) return {c.agent};
     std::vector<int> out;
     for (int j = 0; j < n_; ++j) {
-      if (j == c.agent) continue;
-      const Path& p = *paths_[static_cast<std::size_t>(j)];
-      const int end = std::min(static_cast<int>(p.size()) - 1, window_);
-      bool uses = false;
-      for (int t = c.t; t <= end && !uses; ++t) uses = p[static_cast<std::size_t>(t)] == c.to;
-      if (uses || (p.back() == c.to && end < window_)) out.push_back(j);
+      // In windowed mode only times up to the window count.
+      if (j != c.agent && visits(*paths_[static_cast<std::size_t>(j)], c.to, c.t, window_))
+        out.push_back(j);
     }
     return out;
   }

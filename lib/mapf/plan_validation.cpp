@@ -85,6 +85,13 @@ int path_cost(const Path& path) {
   return std::max(t, 0);
 }
 
+bool visits(const Path& path, Cell c, int lo, int hi) {
+  const int end = static_cast<int>(path.size()) - 1;
+  for (int t = std::max(lo, 0); t <= std::min(hi, end); ++t)
+    if (path[static_cast<std::size_t>(t)] == c) return true;
+  return hi > end && path.back() == c;
+}
+
 long long sum_of_costs(const std::vector<Path>& paths) {
   long long s = 0;
   for (const Path& p : paths) s += path_cost(p);

@@ -27,5 +27,8 @@ int path_cost(const Path& path);
 long long sum_of_costs(const std::vector<Path>& paths);
 // Max path_cost over robots (0 for no robots).
 int makespan(const std::vector<Path>& paths);
+// Whether the robot of `path` is at cell c at some time in [lo, hi] (it rests at its last cell
+// after the path ends).
+bool visits(const Path& path, Cell c, int lo, int hi);
 
 }  // namespace m2m
