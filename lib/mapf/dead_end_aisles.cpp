@@ -4,6 +4,18 @@
 
 namespace m2m {
 
+namespace {
+
+// The time of p's last move from `junction` to `entrance` (its final entry into the aisle), or
+// -1 if it has none.
+int final_entry(const Path& p, Cell junction, Cell entrance) {
+  for (std::size_t i = p.size(); i-- > 1;)
+    if (p[i] == entrance && p[i - 1] == junction) return static_cast<int>(i);
+  return -1;
+}
+
+}  // namespace
+
 DeadEndAisles::DeadEndAisles(const Grid& grid)
     : aisle_(static_cast<std::size_t>(grid.size()), -1),
       depth_(static_cast<std::size_t>(grid.size()), 0) {
@@ -31,6 +43,21 @@ DeadEndAisles::DeadEndAisles(const Grid& grid)
       depth_[c] = length - i;  // chain[0] is the dead end
     }
   }
+}
+
+std::optional<AisleOrderSplit> DeadEndAisles::order_split(int a, Cell start_a, Cell goal_a,
+                                                          const Path& path_a, int b, Cell start_b,
+                                                          Cell goal_b, const Path& path_b) const {
+  const int k = aisle_of(goal_a);
+  if (k < 0 || aisle_of(goal_b) != k || aisle_of(start_a) == k || aisle_of(start_b) == k)
+    return std::nullopt;
+  const bool a_shallower = depth(goal_a) < depth(goal_b);
+  const Aisle& at = aisle(k);
+  const int ta = final_entry(path_a, at.junction, at.entrance);
+  const int tb = final_entry(path_b, at.junction, at.entrance);
+  const int tx = a_shallower ? ta : tb, ty = a_shallower ? tb : ta;
+  if (tx < 1 || ty < 1 || tx > ty) return std::nullopt;  // y already enters first
+  return AisleOrderSplit{a_shallower ? a : b, a_shallower ? b : a, at.junction, ty};
 }
 
 }  // namespace m2m

@@ -85,14 +85,6 @@ Cell at_time(const Path& p, int t) {
   return p[static_cast<std::size_t>(std::min<int>(t, static_cast<int>(p.size()) - 1))];
 }
 
-// The time of p's last move from `junction` to `entrance` (its final entry into the aisle), or
-// -1 if it has none.
-int final_entry(const Path& p, Cell junction, Cell entrance) {
-  for (std::size_t i = p.size(); i-- > 1;)
-    if (p[i] == entrance && p[i - 1] == junction) return static_cast<int>(i);
-  return -1;
-}
-
 class EcbsSearch {
  public:
   EcbsSearch(const PlanningProblem& problem, const Budget& budget, const EcbsOptions& options,
@@ -310,35 +302,16 @@ class EcbsSearch {
     return {{K::kFinishAfter, c.a, -1, c.u, c.t}, {K::kFinishBy, c.a, -1, c.u, c.t}};
   }
 
-  // The aisle split of robots a and b (EcbsOptions::aisle_reasoning): when their goals lie in
-  // one dead-end aisle, both start outside it, and the robot x with the shallower goal makes its
-  // final entry (its last move from the junction J into the aisle) no later than the robot y
-  // with the deeper one, at t <= y's final entry t_y. Why no solution is lost: at y's final
-  // entry x cannot be inside the aisle (it would be deeper than y, which never leaves again, and
-  // could never get past y to its shallower goal), so in every plan x's final entry comes after
-  // y's. Either x enters after t_y (it is at J at some time >= t_y), or it enters by t_y (never
-  // at J from t_y on), and then y entered by t_y - 1 (never at J from t_y - 1 on). The current
-  // plan breaks both: x is inside from t <= t_y on, and y is at J at t_y - 1. Splitting on t_y
-  // rather than t sends x behind y's current entry in one split: on t, x's entry moved by one
-  // step per split (27x50 / 40, seed 11 #1: 38 nodes on t, 11 on t_y).
+  // The aisle split of robots a and b (EcbsOptions::aisle_reasoning; mapf/dead_end_aisles.hpp
+  // says why no solution is lost): x enters after t | x enters by t and y by t - 1.
   std::optional<std::pair<Constraint, Constraint>> aisle_split(int a, int b) const {
     const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-    const Cell ga = problem_.goals[ua], gb = problem_.goals[ub];
-    const int k = aisles_->aisle_of(ga);
-    if (k < 0 || aisles_->aisle_of(gb) != k || aisles_->aisle_of(problem_.starts[ua]) == k ||
-        aisles_->aisle_of(problem_.starts[ub]) == k)
-      return std::nullopt;
-    const bool a_shallower = aisles_->depth(ga) < aisles_->depth(gb);
-    const int x = a_shallower ? a : b, y = a_shallower ? b : a;
-    const DeadEndAisles::Aisle& aisle = aisles_->aisle(k);
-    const int tx =
-        final_entry(*paths_[static_cast<std::size_t>(x)], aisle.junction, aisle.entrance);
-    const int ty =
-        final_entry(*paths_[static_cast<std::size_t>(y)], aisle.junction, aisle.entrance);
-    if (tx < 1 || ty < 1 || tx > ty) return std::nullopt;  // y already enters first
+    const auto cut = aisles_->order_split(a, problem_.starts[ua], problem_.goals[ua], *paths_[ua],
+                                          b, problem_.starts[ub], problem_.goals[ub], *paths_[ub]);
+    if (!cut) return std::nullopt;
     using K = Constraint::Kind;
-    return std::pair{Constraint{K::kEnterAfter, x, -1, aisle.junction, ty},
-                     Constraint{K::kEnterBy, x, -1, aisle.junction, ty, 0, y}};
+    return std::pair{Constraint{K::kEnterAfter, cut->x, -1, cut->junction, cut->t},
+                     Constraint{K::kEnterBy, cut->x, -1, cut->junction, cut->t, 0, cut->y}};
   }
 
   // The robots whose path in paths_ violates `c`, the new constraint of a child.
