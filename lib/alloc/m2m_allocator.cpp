@@ -24,10 +24,7 @@ M2mParams read_m2m_params(ParamReader& reader, bool wsku) {
   reader.read("lns_per_change", p.lns_per_change, 1, 1000000);
   // Read and echoed only when given, so that the paper's method (no bound) keeps the parameter
   // echo of results files written before the key existed (they stay resumable and checkable).
-  if (reader.has("candidates"))
-    reader.read("candidates", p.candidates, 1, 1000000);
-  else
-    reader.allow("candidates");
+  reader.read_if_given("candidates", p.candidates, 1, 1000000);
   if (wsku) {
     reader.read("w_b", p.w_b, 0.0, 1e9);
     reader.read("w_s", p.w_s, 0.0, 1e9);

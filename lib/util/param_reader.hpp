@@ -29,9 +29,16 @@ class ParamReader {
   void read(const std::string& key, Budget& value);
   // Declares `key` known (read by the caller through child()) and records its echo.
   void accept(const std::string& key, nlohmann::json echo_value);
-  // Declares `key` known without reading or echoing it: an optional key that is read (and
-  // echoed) only when given still appears in the unknown-key message's list.
-  void allow(const std::string& key) { known_.insert(key); }
+  // An optional key read (and echoed) only when given, so that results files written before
+  // it existed keep their parameter echo; absent, `value` keeps its default and the key still
+  // appears in the unknown-key message's list. `range`: read()'s bounds, if it takes them.
+  template <typename T, typename... Range>
+  void read_if_given(const std::string& key, T& value, Range... range) {
+    if (has(key))
+      read(key, value, range...);
+    else
+      known_.insert(key);
+  }
   // Fails on every key not read. Call once, after the last read.
   void finish();
 
