@@ -10,7 +10,8 @@
 # of its target / corridor reasoning switches on; ecbs-dg, ecbs-wdg: ecbs with that high-level
 # heuristic, target reasoning on; ecbs-aisle: aisle reasoning on beside target reasoning,
 # ecbs-aisle-only: aisle reasoning alone, ecbs-aisle-wdg: aisle reasoning and the WDG
-# heuristic), ref (the public PBS, REF_PBS) and eecbs (the
+# heuristic; ecbs-rect: rectangle reasoning on beside target reasoning, ecbs-aisle-rect: aisle and
+# rectangle reasoning, ecbs-aisle-rect-wdg: both and the WDG heuristic), ref (the public PBS, REF_PBS) and eecbs (the
 # public EECBS driver, the binary in $EECBS, its defaults: w = 1.2). Ours runs on the .map file written by `m2m scen`
 # as layout / map spec (the public solvers read INST_DIR/MAP_STEM.map, the same cells).
 # Times are CPU times, so that a loaded machine does not skew the ratio: ours = m2m plan's
@@ -60,6 +61,9 @@ for cls in "$@"; do
           ecbs-aisle) args=(--planner ecbs -p "{aisle_reasoning: true}") ;;
           ecbs-aisle-only) args=(--planner ecbs -p "{target_reasoning: false, aisle_reasoning: true}") ;;
           ecbs-aisle-wdg) args=(--planner ecbs -p "{aisle_reasoning: true, heuristic: wdg}") ;;
+          ecbs-rect) args=(--planner ecbs -p "{rectangle_reasoning: true}") ;;
+          ecbs-aisle-rect) args=(--planner ecbs -p "{aisle_reasoning: true, rectangle_reasoning: true}") ;;
+          ecbs-aisle-rect-wdg) args=(--planner ecbs -p "{aisle_reasoning: true, rectangle_reasoning: true, heuristic: wdg}") ;;
           *) args=(--planner "$p") ;;
         esac
         if [[ $p == ecbs* && -n ${ECBS_W:-} ]]; then  # ECBS_W (environment): ecbs's w

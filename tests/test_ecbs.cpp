@@ -376,8 +376,8 @@ TEST_CASE("ecbs plugin: target and corridor reasoning switches, echoed, unknown 
       registry.make("ecbs", YAML::Load("{corridor_reasoning: maybe}"), "cfg.yaml", "planner"),
       Catch::Contains("planner.corridor_reasoning") && Catch::Contains("true or false"));
   CHECK_THROWS_WITH(
-      registry.make("ecbs", YAML::Load("{rectangle_reasoning: true}"), "cfg.yaml", "planner"),
-      Catch::Contains("unknown key 'planner.rectangle_reasoning'") &&
+      registry.make("ecbs", YAML::Load("{mutex_reasoning: true}"), "cfg.yaml", "planner"),
+      Catch::Contains("unknown key 'planner.mutex_reasoning'") &&
           Catch::Contains("corridor_reasoning") && Catch::Contains("target_reasoning"));
 }
 

@@ -1,7 +1,8 @@
 // Aisle reasoning of ECBS (EcbsOptions::aisle_reasoning, mapf/ecbs.hpp): the dead-end aisles of a
 // grid (mapf/dead_end_aisles.hpp), the low level's visit requirement, the split's soundness
 // against the joint-state oracle of tiny_mapf.hpp on random comb-shaped warehouses (w = 1: the
-// optimum; w > 1: within w of the bound, the bound below the optimum), and the plugin switch.
+// optimum; w > 1: within w of the bound, the bound below the optimum). The plugin switch is
+// tested beside rectangle_reasoning's, in test_ecbs_rectangle.cpp.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <limits>
@@ -16,26 +17,22 @@
 #include "mapf/plan_validation.hpp"
 #include "mapf/planner.hpp"
 #include "mapf/reservation_table.hpp"
+#include "ecbs_oracle.hpp"
 #include "tiny_mapf.hpp"
-#include "util/input_error.hpp"
 #include "util/rng.hpp"
 
 namespace {
 
 using m2m::Cell;
 
-constexpr std::int64_t kNodes = 20000;
-
 m2m::PlanResult solve(const m2m::Grid& grid, const std::vector<Cell>& starts,
                       const std::vector<Cell>& goals, double w, bool aisle, bool target,
                       m2m::HighLevelHeuristic heuristic = m2m::HighLevelHeuristic::kNone) {
-  const m2m::DistanceTable dist(grid);
   m2m::EcbsOptions options{w};
   options.aisle_reasoning = aisle;
   options.target_reasoning = target;
   options.heuristic = heuristic;
-  return m2m::solve_ecbs({&grid, &dist, starts, goals},
-                         m2m::Budget{kNodes, std::numeric_limits<double>::infinity()}, options);
+  return m2m::test::solve_ecbs_tiny(grid, starts, goals, options);
 }
 
 // A comb: row 0 open, and below it every other column an aisle closed at the bottom, of a random
@@ -181,15 +178,8 @@ TEST_CASE("ECBS aisle reasoning on random comb warehouses: optimal with w = 1, w
           INFO("target " << target << ", heuristic " << m2m::high_level_heuristic_name(heuristic)
                          << ", w " << weight);
           const m2m::PlanResult r = solve(g, starts, goals, weight, true, target, heuristic);
-          if (!r.success) {  // plain CBS (target off, w = 1) can run out of its nodes here
-            CHECK(r.nodes >= kNodes);  // but never claims an instance unsolvable
-            continue;
-          }
-          REQUIRE(m2m::validate_plan(g, starts, goals, r.paths, 0).empty());
-          const long long cost = m2m::sum_of_costs(r.paths);
-          CHECK(r.lower_bound <= optimum);
-          CHECK(static_cast<double>(cost) <= weight * static_cast<double>(r.lower_bound) + 1e-9);
-          if (weight == 1.0) CHECK(cost == optimum);
+          // Plain CBS (target off, w = 1) can run out of its nodes here.
+          if (!m2m::test::check_against_optimum(g, starts, goals, r, weight, optimum)) continue;
           ++solved;
           const m2m::PlanResult plain = solve(g, starts, goals, weight, false, target, heuristic);
           changed += plain.nodes != r.nodes ? 1 : 0;
@@ -200,21 +190,4 @@ TEST_CASE("ECBS aisle reasoning on random comb warehouses: optimal with w = 1, w
   CHECK(solved >= 700);       // of the runs (8 per instance)
   CHECK(shared_aisle >= 60);  // instances with two goals in one aisle
   CHECK(changed >= 25);       // runs where the split changed the search
-}
-
-TEST_CASE("ecbs plugin: aisle_reasoning echoed only when given, checked, listed", "[ecbs][aisle]") {
-  m2m::PlannerRegistry registry("planner");
-  m2m::register_builtin_planners(registry);
-  const auto defaults = registry.make("ecbs", YAML::Load("{}"), "cfg.yaml", "planner");
-  CHECK_FALSE(defaults->params().contains("aisle_reasoning"));
-  const auto on =
-      registry.make("ecbs", YAML::Load("{aisle_reasoning: true}"), "cfg.yaml", "planner");
-  CHECK(on->params()["aisle_reasoning"] == true);
-  CHECK_THROWS_WITH(
-      registry.make("ecbs", YAML::Load("{aisle_reasoning: 2}"), "cfg.yaml", "planner"),
-      Catch::Contains("planner.aisle_reasoning") && Catch::Contains("true or false"));
-  CHECK_THROWS_WITH(
-      registry.make("ecbs", YAML::Load("{aisles_reasoning: true}"), "cfg.yaml", "planner"),
-      Catch::Contains("unknown key 'planner.aisles_reasoning'") &&
-          Catch::Contains("aisle_reasoning"));
 }

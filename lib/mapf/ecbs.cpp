@@ -14,6 +14,7 @@
 #include "mapf/dependency_graph.hpp"
 #include "mapf/focal_space_time_search.hpp"
 #include "mapf/plan_validation.hpp"
+#include "mapf/rectangle_reasoning.hpp"
 #include "mapf/reservation_table.hpp"
 
 namespace m2m {
@@ -24,12 +25,23 @@ namespace {
 // before t, so no other robot may be at `to` at any time >= t (a constraint on every robot);
 // kRange: the agent is not at `to` at any time in [t, t_end] (corridor reasoning); kEnterAfter:
 // the agent is at the junction `to` at some time >= t; kEnterBy: it is not at `to` from t on,
-// and robot `other` not from t - 1 on (aisle reasoning).
+// and robot `other` not from t - 1 on (aisle reasoning); kBarrier: the agent is not at the k-th
+// cell of the straight run from .. to at time t + k (rectangle reasoning).
 struct Constraint {
-  enum class Kind { kVertex, kEdge, kFinishAfter, kFinishBy, kRange, kEnterAfter, kEnterBy, kNone };
+  enum class Kind {
+    kVertex,
+    kEdge,
+    kFinishAfter,
+    kFinishBy,
+    kRange,
+    kEnterAfter,
+    kEnterBy,
+    kBarrier,
+    kNone
+  };
   Kind kind = Kind::kVertex;  // kNone: a bypass
   int agent = -1;
-  Cell from = -1, to = -1;  // kEdge: from -> to; the others: `to` is the cell
+  Cell from = -1, to = -1;  // kEdge: from -> to; kBarrier: the run; the others: `to` is the cell
   int t = 0;
   int t_end = 0;   // kRange only
   int other = -1;  // kEnterBy only
@@ -101,6 +113,8 @@ class EcbsSearch {
         // Full horizon only: "y must have entered before x" holds for plans that are
         // collision-free at every time.
         aisle_(options.aisle_reasoning && options.window <= 0),
+        // Full horizon only: the crossing argument needs collision-freedom inside the rectangle.
+        rectangle_(options.rectangle_reasoning && options.window <= 0),
         // Full horizon only, like corridor reasoning: the two-robot searches solve the
         // full-horizon pair problem, which bounds no windowed plan's cost.
         heuristic_(options.window <= 0 ? options.heuristic : HighLevelHeuristic::kNone),
@@ -108,6 +122,7 @@ class EcbsSearch {
         window_(options.window > 0 ? options.window : std::numeric_limits<int>::max()),
         low_(*problem.grid, *problem.dist, options.low_level_order),
         corridors_(*problem.grid, *problem.dist),
+        rectangles_(*problem.grid, *problem.dist),
         aisles_(aisle_ ? std::optional<DeadEndAisles>(std::in_place, *problem.grid) : std::nullopt),
         pair_graph_(*problem.grid, *problem.dist,
                     DependencyGraphOptions{heuristic_, options.heuristic_pair_nodes}),
@@ -272,7 +287,9 @@ class EcbsSearch {
 
   // The two constraints that split `c`. A vertex or swap conflict of two robots crossing a
   // corridor in opposite directions splits on who crosses first (corridor reasoning, Li et al.
-  // AIJ 2021 §5; mapf/corridor_reasoning.hpp), when that is on and applies. A target conflict
+  // AIJ 2021 §5; mapf/corridor_reasoning.hpp), when that is on and applies; a vertex conflict of
+  // two robots crossing a rectangle at right angles on barrier constraints (rectangle reasoning,
+  // mapf/rectangle_reasoning.hpp), when that is on and applies. A target conflict
   // splits on robot a's finish time alone (target reasoning, Li et al. AIJ 2021): a finishes after
   // t, or by t and then no robot may use its goal from t on. The two children share no solution,
   // and the second forbids the goal to every robot at once (a "b not at g from t" child would leave
@@ -289,6 +306,16 @@ class EcbsSearch {
         const auto& [x, y] = *cut;
         return {{K::kRange, x.agent, -1, x.cell, x.lo, x.hi},
                 {K::kRange, y.agent, -1, y.cell, y.lo, y.hi}};
+      }
+    }
+    if (rectangle_ && c.kind == Conflict::Kind::kVertex) {
+      const auto ua = static_cast<std::size_t>(c.a), ub = static_cast<std::size_t>(c.b);
+      const auto cut = rectangles_.split(c.a, problem_.starts[ua], *paths_[ua], c.b,
+                                         problem_.starts[ub], *paths_[ub], c.u, c.t);
+      if (cut) {
+        const auto& [x, y] = *cut;
+        return {{K::kBarrier, x.agent, x.first, x.last, x.t},
+                {K::kBarrier, y.agent, y.first, y.last, y.t}};
       }
     }
     switch (c.kind) {
@@ -452,6 +479,9 @@ class EcbsSearch {
         out.visit_cell = c.to;
         out.visit_after = std::max(out.visit_after, c.t);
         break;
+      case Constraint::Kind::kBarrier:
+        append_barrier_cells(*problem_.grid, {a, c.from, c.to, c.t}, out.vertex);
+        break;
       case Constraint::Kind::kEnterBy:
       case Constraint::Kind::kNone:
         break;
@@ -564,11 +594,12 @@ class EcbsSearch {
   const PlanningProblem& problem_;
   Budget budget_;
   double w_;
-  bool flex_, target_, corridor_, aisle_;
+  bool flex_, target_, corridor_, aisle_, rectangle_;
   HighLevelHeuristic heuristic_;
   int n_, window_;
   FocalSpaceTimeSearch low_;
   CorridorReasoning corridors_;
+  RectangleReasoning rectangles_;
   std::optional<DeadEndAisles> aisles_;  // when aisle_
   DependencyGraph pair_graph_;
   ReservationTable soft_;

@@ -28,6 +28,10 @@
 //  - corridor (EcbsOptions::corridor_reasoning): a vertex or swap conflict of two robots
 //    crossing a corridor in opposite directions: a not at the far end u1 during [0, ta] | b not
 //    at the far end u0 during [0, tb] (mapf/corridor_reasoning.hpp says why no solution is lost);
+//  - rectangle (EcbsOptions::rectangle_reasoning): a vertex conflict of two robots on shortest
+//    paths from their starts that cross a rectangle R at right angles: the one crossing "up" not
+//    on R's far row at its arrival times | the other not on R's far column at its arrival times
+//    (barrier constraints, mapf/rectangle_reasoning.hpp);
 //  - aisle (EcbsOptions::aisle_reasoning): robots x and y whose goals lie in one dead-end aisle,
 //    y's deeper, both starting outside it, can never pass each other inside it, so y's final
 //    entry must come before x's. When x's final entry (its last move from the junction J into
@@ -85,6 +89,10 @@ struct EcbsOptions {
   // goals lie in one dead-end aisle, the deeper goal's robot entering last in the current plan,
   // split on the shallower one's final entry time. Full-horizon searches only.
   bool aisle_reasoning = false;
+  // Rectangle reasoning (mapf/rectangle_reasoning.hpp; Li et al. AAAI 2019, AIJ 2021 §4): two
+  // robots still on shortest paths from their starts that cross a rectangle at right angles
+  // split on barrier constraints on its far sides. Full-horizon searches only.
+  bool rectangle_reasoning = false;
   // The high-level heuristic (mapf/dependency_graph.hpp; Li et al. IJCAI 2019, as EECBS uses
   // it): a node's LB becomes the sum of the robots' bounds plus the DG or WDG h of its conflicting
   // pairs. Full-horizon searches only (ignored in windowed mode). kNone: the plain sum.

@@ -17,6 +17,7 @@ EcbsParams read_ecbs_params(ParamReader& reader) {
   reader.read("target_reasoning", p.target_reasoning);
   reader.read("corridor_reasoning", p.corridor_reasoning);
   reader.read_if_given("aisle_reasoning", p.aisle_reasoning);
+  reader.read_if_given("rectangle_reasoning", p.rectangle_reasoning);
   std::string heuristic = high_level_heuristic_name(p.heuristic);
   reader.read("heuristic", heuristic, high_level_heuristic_names());
   p.heuristic = *high_level_heuristic_from_name(heuristic);
@@ -34,6 +35,7 @@ PlanResult EcbsPlanner::plan(const PlanningProblem& problem, const Budget& budge
   options.target_reasoning = params_.target_reasoning;
   options.corridor_reasoning = params_.corridor_reasoning;
   options.aisle_reasoning = params_.aisle_reasoning;
+  options.rectangle_reasoning = params_.rectangle_reasoning;
   options.heuristic = params_.heuristic;
   return solve_ecbs(problem, budget, options);
 }
@@ -44,7 +46,8 @@ void register_ecbs_planner(PlannerRegistry& registry) {
                 "w x lower bound (w); symmetry reasoning (Li et al. AIJ 2021): target "
                 "conflicts split on the finish time (target_reasoning), opposite corridor "
                 "crossings on who goes first (corridor_reasoning), robots bound for one dead-end "
-                "aisle on who enters last (aisle_reasoning); high-level heuristic "
+                "aisle on who enters last (aisle_reasoning), right-angle crossings of a "
+                "rectangle on barriers (rectangle_reasoning); high-level heuristic "
                 "none|dg|wdg (heuristic; Li et al. IJCAI 2019); optional lifelong fallback to a "
                 "conflict window (fallback_window, fallback_after)",
                 [](ParamReader& reader) -> std::unique_ptr<Planner> {

@@ -23,16 +23,17 @@ struct EcbsParams {
   // so it is opt-in.
   bool target_reasoning = true;
   bool corridor_reasoning = false;
-  // Aisle reasoning (EcbsOptions::aisle_reasoning): read and echoed only when given, so that
-  // results files written before it existed stay resumable.
+  // Aisle and rectangle reasoning (EcbsOptions): read and echoed only when given, so that results
+  // files written before they existed stay resumable.
   bool aisle_reasoning = false;
+  bool rectangle_reasoning = false;
   // The high-level heuristic, none | dg | wdg (EcbsOptions::heuristic; docs/ECBS.md gives the
   // measurements behind the default).
   HighLevelHeuristic heuristic = HighLevelHeuristic::kNone;
 };
 
 // Reads {budget: {iterations, time_limit_s}, w, fallback_window, fallback_after,
-// target_reasoning, corridor_reasoning, aisle_reasoning, heuristic}.
+// target_reasoning, corridor_reasoning, aisle_reasoning, rectangle_reasoning, heuristic}.
 EcbsParams read_ecbs_params(ParamReader& reader);
 
 class EcbsPlanner : public Planner {
