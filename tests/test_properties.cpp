@@ -214,6 +214,27 @@ TEST_CASE("At 90% density the storage fill holds its target", "[sim][properties]
   CHECK(mean_fill_deviation(fill, c.density) <= kFillBand);
 }
 
+TEST_CASE("Lifelong invariants hold with ecbs's aisle and rectangle reasoning for every "
+          "registered allocator",
+          "[sim][properties][ecbs]") {
+  // The full-horizon splits of aisle and rectangle reasoning (mapf/dead_end_aisles.hpp,
+  // mapf/rectangle_reasoning.hpp) under every allocator's goals, with the lifelong fallback and a
+  // node budget; restricted-27x50, whose dead-end aisles are the aisle split's case.
+  const YAML::Node params = YAML::Load(
+      "{budget: {iterations: 300, time_limit_s: .inf}, fallback_window: 10, fallback_after: 10, "
+      "aisle_reasoning: true, rectangle_reasoning: true}");
+  const std::vector<std::string> names = registries().allocators.names();
+  for (std::size_t a = 0; a < names.size(); ++a) {
+    DYNAMIC_SECTION(names[a] << " + ecbs on restricted") {
+      const Outcome o =
+          run_observed(names[a], Case{"restricted", 0.3, 40, a + 1, 200}, params, "ecbs");
+      CHECK(o.metrics.collisions == 0);
+      CHECK(o.metrics.planner_calls > 0);
+      CHECK(o.metrics.tasks_completed > 0);
+    }
+  }
+}
+
 TEST_CASE("Lifelong invariants hold with the pibt planner for every registered allocator",
           "[sim][properties][pibt]") {
   // PIBT plans one tick per call (mapf/pibt_planner.hpp), so these runs also check that the
