@@ -12,6 +12,7 @@
 #include "mapf/corridor_reasoning.hpp"
 #include "mapf/dead_end_aisles.hpp"
 #include "mapf/dependency_graph.hpp"
+#include "mapf/ecbs_constraint.hpp"
 #include "mapf/focal_space_time_search.hpp"
 #include "mapf/plan_validation.hpp"
 #include "mapf/rectangle_reasoning.hpp"
@@ -21,31 +22,7 @@ namespace m2m {
 
 namespace {
 
-// kFinishAfter: the agent's rest at its goal `to` begins after t; kFinishBy: it begins at or
-// before t, so no other robot may be at `to` at any time >= t (a constraint on every robot);
-// kRange: the agent is not at `to` at any time in [t, t_end] (corridor reasoning); kEnterAfter:
-// the agent is at the junction `to` at some time >= t; kEnterBy: it is not at `to` from t on,
-// and robot `other` not from t - 1 on (aisle reasoning); kBarrier: the agent is not at the k-th
-// cell of the straight run from .. to at time t + k (rectangle reasoning).
-struct Constraint {
-  enum class Kind {
-    kVertex,
-    kEdge,
-    kFinishAfter,
-    kFinishBy,
-    kRange,
-    kEnterAfter,
-    kEnterBy,
-    kBarrier,
-    kNone
-  };
-  Kind kind = Kind::kVertex;  // kNone: a bypass
-  int agent = -1;
-  Cell from = -1, to = -1;  // kEdge: from -> to; kBarrier: the run; the others: `to` is the cell
-  int t = 0;
-  int t_end = 0;   // kRange only
-  int other = -1;  // kEnterBy only
-};
+using Constraint = EcbsConstraint;
 
 struct Conflict {
   enum class Kind { kVertex, kEdge, kTarget };
@@ -343,23 +320,7 @@ class EcbsSearch {
 
   // The robots whose path in paths_ violates `c`, the new constraint of a child.
   std::vector<int> violators(const Constraint& c) const {
-    if (c.kind == Constraint::Kind::kEnterBy) {
-      std::vector<int> out;
-      constexpr int kAlways = std::numeric_limits<int>::max();
-      if (visits(*paths_[static_cast<std::size_t>(c.agent)], c.to, c.t, kAlways))
-        out.push_back(c.agent);
-      if (visits(*paths_[static_cast<std::size_t>(c.other)], c.to, c.t - 1, kAlways))
-        out.push_back(c.other);
-      return out;
-    }
-    if (c.kind != Constraint::Kind::kFinishBy) return {c.agent};
-    std::vector<int> out;
-    for (int j = 0; j < n_; ++j) {
-      // In windowed mode only times up to the window count.
-      if (j != c.agent && visits(*paths_[static_cast<std::size_t>(j)], c.to, c.t, window_))
-        out.push_back(j);
-    }
-    return out;
+    return ecbs_violators(c, paths_, window_);
   }
 
   // Robot a's constraints in a child of node `id` that adds `extra`.
@@ -441,51 +402,8 @@ class EcbsSearch {
     }
   }
 
-  // Adds what constraint `c` asks of robot `a`. In windowed mode the goal of a robot that
-  // finishes by t is forbidden to the others only up to the window: a robot may pass a resting
-  // robot's goal after it, as it may pass the robot itself.
   void add_constraint(AgentConstraints& out, int a, const Constraint& c) const {
-    if (c.kind == Constraint::Kind::kFinishBy && c.agent != a) {
-      if (window_ == std::numeric_limits<int>::max()) {
-        out.from_time.emplace_back(c.to, c.t);
-      } else {
-        for (int t = c.t; t <= window_; ++t) out.vertex.emplace_back(c.to, t);
-      }
-      return;
-    }
-    if (c.kind == Constraint::Kind::kEnterBy) {
-      if (a == c.agent) out.from_time.emplace_back(c.to, c.t);
-      if (a == c.other) out.from_time.emplace_back(c.to, c.t - 1);
-      return;
-    }
-    if (c.agent != a) return;
-    switch (c.kind) {
-      case Constraint::Kind::kVertex:
-        out.vertex.emplace_back(c.to, c.t);
-        break;
-      case Constraint::Kind::kEdge:
-        out.edge.emplace_back(c.from, c.to, c.t);
-        break;
-      case Constraint::Kind::kFinishAfter:
-        out.finish_after = std::max(out.finish_after, c.t);
-        break;
-      case Constraint::Kind::kFinishBy:
-        out.finish_by = std::min(out.finish_by, c.t);
-        break;
-      case Constraint::Kind::kRange:
-        out.range.emplace_back(c.to, c.t, c.t_end);
-        break;
-      case Constraint::Kind::kEnterAfter:
-        out.visit_cell = c.to;
-        out.visit_after = std::max(out.visit_after, c.t);
-        break;
-      case Constraint::Kind::kBarrier:
-        append_barrier_cells(*problem_.grid, {a, c.from, c.to, c.t}, out.vertex);
-        break;
-      case Constraint::Kind::kEnterBy:
-      case Constraint::Kind::kNone:
-        break;
-    }
+    add_ecbs_constraint(out, a, c, *problem_.grid, window_);
   }
 
   // Flex distribution (Chan et al., AAAI 2022): the low-level bound of a robot replanned in
