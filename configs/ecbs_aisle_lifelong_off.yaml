@@ -1,7 +1,7 @@
 # ECBS's aisle reasoning in lifelong runs (docs/ECBS.md, "Aisle reasoning"): the planner of
 # configs/planner_comparison_ecbs.yaml (w = 1.2, its windowed fallback) on the restricted 27x50
 # layout, where the storage aisles are dead ends, at 30% density, 40 robots, 6 seeds of one
-# simulated hour, with aisle reasoning off (the same runs with the planner's default).
+# simulated hour, with aisle reasoning off (the planner's default before 2026-12-25).
 # Reproduce: build/bin/m2m run configs/ecbs_aisle_lifelong.yaml -j 2 and
 #   build/bin/m2m run configs/ecbs_aisle_lifelong_off.yaml -j 2, then
 #   scripts/planner_summary.py results/planners/lifelong_ecbs_aisle{,_off}.json
@@ -14,5 +14,5 @@ sweep:
   density: [0.3]
   agents: [40]
   method: [m2m, m2m-wsku]
-planner: {name: ecbs, fallback_window: 10, fallback_after: 10}
+planner: {name: ecbs, fallback_window: 10, fallback_after: 10, aisle_reasoning: false}
 tasks: {release_per_tick: 4, max_active: 120, skus: 30}

@@ -6,13 +6,16 @@
 #   scripts/pbs_side_by_side.sh M2M REF_PBS INST_DIR OUT.csv SECONDS COUNT PLANNERS CLASS...
 # CLASS is MAP_STEM-N with INST_DIR/MAP_STEM.map and INST_DIR/MAP_STEM-N-i.scen from `m2m scen`;
 # PLANNERS is a comma list of sipp, astar (our PBS and its low level), ecbs, pp (our planners at
-# their defaults; ecbs w = 1.2; ecbs-none, ecbs-target, ecbs-corridor, ecbs-both: ecbs with those
-# of its target / corridor reasoning switches on; ecbs-dg, ecbs-wdg: ecbs with that high-level
-# heuristic, target reasoning on; ecbs-aisle: aisle reasoning on beside target reasoning,
-# ecbs-aisle-only: aisle reasoning alone, ecbs-aisle-wdg: aisle reasoning and the WDG
-# heuristic; ecbs-rect: rectangle reasoning on beside target reasoning, ecbs-aisle-rect: aisle and
-# rectangle reasoning, ecbs-aisle-rect-wdg: both and the WDG heuristic), ref (the public PBS, REF_PBS) and eecbs (the
-# public EECBS driver, the binary in $EECBS, its defaults: w = 1.2). Ours runs on the .map file written by `m2m scen`
+# their defaults; ecbs w = 1.2, aisle reasoning on); ecbs-noaisle: ecbs with aisle reasoning off
+# (the planner's default before 2026-12-25, the `ecbs` rows of older tables); ecbs-none,
+# ecbs-target, ecbs-corridor, ecbs-both: ecbs with those of its target / corridor reasoning
+# switches on and aisle reasoning off; ecbs-dg, ecbs-wdg: ecbs with that high-level heuristic,
+# target reasoning on, aisle reasoning off; ecbs-aisle: aisle reasoning on beside target
+# reasoning, ecbs-aisle-only: aisle reasoning alone, ecbs-aisle-wdg: aisle reasoning and the WDG
+# heuristic; ecbs-rect: rectangle reasoning on beside target reasoning, aisle reasoning off,
+# ecbs-aisle-rect: aisle and rectangle reasoning, ecbs-aisle-rect-wdg: both and the WDG
+# heuristic; ref (the public PBS, REF_PBS) and eecbs (the public EECBS driver, the binary in
+# $EECBS, its defaults: w = 1.2). Ours runs on the .map file written by `m2m scen`
 # as layout / map spec (the public solvers read INST_DIR/MAP_STEM.map, the same cells).
 # Times are CPU times, so that a loaded machine does not skew the ratio: ours = m2m plan's
 # cpu_ms, the plan call's (lazy distance rows included); the public solvers = their own reported
@@ -53,15 +56,16 @@ for cls in "$@"; do
       else
         case $p in
           sipp | astar) args=(-p "{low_level: $p}") ;;
-          ecbs-none) args=(--planner ecbs -p "{target_reasoning: false, corridor_reasoning: false}") ;;
-          ecbs-target) args=(--planner ecbs -p "{target_reasoning: true, corridor_reasoning: false}") ;;
-          ecbs-corridor) args=(--planner ecbs -p "{target_reasoning: false, corridor_reasoning: true}") ;;
-          ecbs-both) args=(--planner ecbs -p "{target_reasoning: true, corridor_reasoning: true}") ;;
-          ecbs-dg | ecbs-wdg) args=(--planner ecbs -p "{heuristic: ${p#ecbs-}}") ;;
+          ecbs-none) args=(--planner ecbs -p "{target_reasoning: false, corridor_reasoning: false, aisle_reasoning: false}") ;;
+          ecbs-target) args=(--planner ecbs -p "{target_reasoning: true, corridor_reasoning: false, aisle_reasoning: false}") ;;
+          ecbs-corridor) args=(--planner ecbs -p "{target_reasoning: false, corridor_reasoning: true, aisle_reasoning: false}") ;;
+          ecbs-both) args=(--planner ecbs -p "{target_reasoning: true, corridor_reasoning: true, aisle_reasoning: false}") ;;
+          ecbs-dg | ecbs-wdg) args=(--planner ecbs -p "{heuristic: ${p#ecbs-}, aisle_reasoning: false}") ;;
           ecbs-aisle) args=(--planner ecbs -p "{aisle_reasoning: true}") ;;
+          ecbs-noaisle) args=(--planner ecbs -p "{aisle_reasoning: false}") ;;
           ecbs-aisle-only) args=(--planner ecbs -p "{target_reasoning: false, aisle_reasoning: true}") ;;
           ecbs-aisle-wdg) args=(--planner ecbs -p "{aisle_reasoning: true, heuristic: wdg}") ;;
-          ecbs-rect) args=(--planner ecbs -p "{rectangle_reasoning: true}") ;;
+          ecbs-rect) args=(--planner ecbs -p "{aisle_reasoning: false, rectangle_reasoning: true}") ;;
           ecbs-aisle-rect) args=(--planner ecbs -p "{aisle_reasoning: true, rectangle_reasoning: true}") ;;
           ecbs-aisle-rect-wdg) args=(--planner ecbs -p "{aisle_reasoning: true, rectangle_reasoning: true, heuristic: wdg}") ;;
           *) args=(--planner "$p") ;;

@@ -220,15 +220,19 @@ TEST_CASE("ECBS rectangle reasoning on random tiny instances: optimal with w = 1
 }
 
 TEST_CASE(
-    "ecbs plugin: aisle_reasoning and rectangle_reasoning echoed only when given, checked, "
-    "listed",
+    "ecbs plugin: aisle_reasoning (default true) and rectangle_reasoning (echoed only when "
+    "given) checked and listed",
     "[ecbs][aisle][rectangle]") {
   m2m::PlannerRegistry registry("planner");
   m2m::register_builtin_planners(registry);
   const auto defaults = registry.make("ecbs", YAML::Load("{}"), "cfg.yaml", "planner");
+  CHECK(defaults->params()["aisle_reasoning"] == true);
+  CHECK_FALSE(defaults->params().contains("rectangle_reasoning"));
   for (const std::string key : {"aisle_reasoning", "rectangle_reasoning"}) {
     INFO(key);
-    CHECK_FALSE(defaults->params().contains(key));
+    const auto off =
+        registry.make("ecbs", YAML::Load("{" + key + ": false}"), "cfg.yaml", "planner");
+    CHECK(off->params()[key] == false);
     const auto on = registry.make("ecbs", YAML::Load("{" + key + ": true}"), "cfg.yaml", "planner");
     CHECK(on->params()[key] == true);
     CHECK_THROWS_WITH(registry.make("ecbs", YAML::Load("{" + key + ": 2}"), "cfg.yaml", "planner"),

@@ -87,7 +87,8 @@ struct EcbsOptions {
   bool corridor_reasoning = false;
   // Aisle reasoning (mapf/dead_end_aisles.hpp; this code's own, docs/ECBS.md): two robots whose
   // goals lie in one dead-end aisle, the deeper goal's robot entering last in the current plan,
-  // split on the shallower one's final entry time. Full-horizon searches only.
+  // split on the shallower one's final entry time. Full-horizon searches only. Off here; the
+  // `ecbs` planner turns it on by default (mapf/ecbs_planner.hpp), CENTRAL-MA's ECBS does not.
   bool aisle_reasoning = false;
   // Rectangle reasoning (mapf/rectangle_reasoning.hpp; Li et al. AAAI 2019, AIJ 2021 §4): two
   // robots still on shortest paths from their starts that cross a rectangle at right angles

@@ -16,7 +16,7 @@ EcbsParams read_ecbs_params(ParamReader& reader) {
               std::numeric_limits<std::int64_t>::max());
   reader.read("target_reasoning", p.target_reasoning);
   reader.read("corridor_reasoning", p.corridor_reasoning);
-  reader.read_if_given("aisle_reasoning", p.aisle_reasoning);
+  reader.read("aisle_reasoning", p.aisle_reasoning);
   reader.read_if_given("rectangle_reasoning", p.rectangle_reasoning);
   std::string heuristic = high_level_heuristic_name(p.heuristic);
   reader.read("heuristic", heuristic, high_level_heuristic_names());

@@ -23,9 +23,11 @@ struct EcbsParams {
   // so it is opt-in.
   bool target_reasoning = true;
   bool corridor_reasoning = false;
-  // Aisle and rectangle reasoning (EcbsOptions): read and echoed only when given, so that results
-  // files written before they existed stay resumable.
-  bool aisle_reasoning = false;
+  // Aisle reasoning is on: it is what solves the restricted maps' one-shot instances (27x50 / 40:
+  // 40 of 40 against 35 without it; 61x100 / 100: 10 against 5) and it cut failed lifelong rounds
+  // (docs/ECBS.md). Rectangle reasoning changed no result measured, so it is opt-in, read and
+  // echoed only when given (results files written before it existed stay resumable).
+  bool aisle_reasoning = true;
   bool rectangle_reasoning = false;
   // The high-level heuristic, none | dg | wdg (EcbsOptions::heuristic; docs/ECBS.md gives the
   // measurements behind the default).
