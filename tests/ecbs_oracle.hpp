@@ -22,6 +22,18 @@ inline PlanResult solve_ecbs_tiny(const Grid& grid, const std::vector<Cell>& sta
                     Budget{kEcbsTinyNodes, std::numeric_limits<double>::infinity()}, options);
 }
 
+// ECBS with bound w, target reasoning `target`, heuristic `heuristic`, and the switch a test
+// varies (e.g. &EcbsOptions::aisle_reasoning) set to `on`.
+inline PlanResult solve_ecbs_tiny(const Grid& grid, const std::vector<Cell>& starts,
+                                  const std::vector<Cell>& goals, double w, bool EcbsOptions::*flag,
+                                  bool on, bool target, HighLevelHeuristic heuristic) {
+  EcbsOptions options{w};
+  options.*flag = on;
+  options.target_reasoning = target;
+  options.heuristic = heuristic;
+  return solve_ecbs_tiny(grid, starts, goals, options);
+}
+
 // Checks a run with bound w against the optimum: a valid plan, cost <= w x LB, LB <= optimum,
 // and with w = 1 the optimum itself. A run out of its nodes must have spent them all (it never
 // claims an instance unsolvable); returns whether the run solved it.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "ecbs_oracle.hpp"
 #include "grid/distance_table.hpp"
 #include "grid_fixture.hpp"
 #include "mapf/dead_end_aisles.hpp"
@@ -17,7 +18,6 @@
 #include "mapf/plan_validation.hpp"
 #include "mapf/planner.hpp"
 #include "mapf/reservation_table.hpp"
-#include "ecbs_oracle.hpp"
 #include "tiny_mapf.hpp"
 #include "util/rng.hpp"
 
@@ -28,11 +28,8 @@ using m2m::Cell;
 m2m::PlanResult solve(const m2m::Grid& grid, const std::vector<Cell>& starts,
                       const std::vector<Cell>& goals, double w, bool aisle, bool target,
                       m2m::HighLevelHeuristic heuristic = m2m::HighLevelHeuristic::kNone) {
-  m2m::EcbsOptions options{w};
-  options.aisle_reasoning = aisle;
-  options.target_reasoning = target;
-  options.heuristic = heuristic;
-  return m2m::test::solve_ecbs_tiny(grid, starts, goals, options);
+  return m2m::test::solve_ecbs_tiny(grid, starts, goals, w, &m2m::EcbsOptions::aisle_reasoning,
+                                    aisle, target, heuristic);
 }
 
 // A comb: row 0 open, and below it every other column an aisle closed at the bottom, of a random
@@ -151,8 +148,9 @@ TEST_CASE("ECBS aisle reasoning: the deeper goal's robot enters first", "[ecbs][
     }
 }
 
-TEST_CASE("ECBS aisle reasoning on random comb warehouses: optimal with w = 1, within w of the bound",
-          "[ecbs][aisle]") {
+TEST_CASE(
+    "ECBS aisle reasoning on random comb warehouses: optimal with w = 1, within w of the bound",
+    "[ecbs][aisle]") {
   m2m::Rng rng(31);
   int solved = 0, shared_aisle = 0, changed = 0;
   for (int k = 0; k < 120; ++k) {

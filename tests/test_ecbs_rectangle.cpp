@@ -27,11 +27,8 @@ using m2m::Cell;
 m2m::PlanResult solve(const m2m::Grid& grid, const std::vector<Cell>& starts,
                       const std::vector<Cell>& goals, double w, bool rectangle, bool target,
                       m2m::HighLevelHeuristic heuristic = m2m::HighLevelHeuristic::kNone) {
-  m2m::EcbsOptions options{w};
-  options.rectangle_reasoning = rectangle;
-  options.target_reasoning = target;
-  options.heuristic = heuristic;
-  return m2m::test::solve_ecbs_tiny(grid, starts, goals, options);
+  return m2m::test::solve_ecbs_tiny(grid, starts, goals, w, &m2m::EcbsOptions::rectangle_reasoning,
+                                    rectangle, target, heuristic);
 }
 
 m2m::Path path_of(const m2m::Grid& g, const std::vector<std::pair<int, int>>& cells) {
