@@ -25,12 +25,7 @@ namespace {
 
 using m2m::Cell;
 
-m2m::PlanResult solve(const m2m::Grid& grid, const std::vector<Cell>& starts,
-                      const std::vector<Cell>& goals, double w, bool aisle, bool target,
-                      m2m::HighLevelHeuristic heuristic = m2m::HighLevelHeuristic::kNone) {
-  return m2m::test::solve_ecbs_tiny(grid, starts, goals, w, &m2m::EcbsOptions::aisle_reasoning,
-                                    aisle, target, heuristic);
-}
+constexpr m2m::test::EcbsSwitch<&m2m::EcbsOptions::aisle_reasoning> solve;
 
 // A comb: row 0 open, and below it every other column an aisle closed at the bottom, of a random
 // depth in [1, h - 1] (the columns between are walls). Starts on row 0; goals anywhere, in most
@@ -152,7 +147,8 @@ TEST_CASE(
     "ECBS aisle reasoning on random comb warehouses: optimal with w = 1, within w of the bound",
     "[ecbs][aisle]") {
   m2m::Rng rng(31);
-  int solved = 0, shared_aisle = 0, changed = 0;
+  m2m::test::SwitchTally tally;
+  int shared_aisle = 0;
   for (int k = 0; k < 120; ++k) {
     const int agents = k % 3 == 0 ? 3 : 2;
     const int h = static_cast<int>(m2m::uniform_int(rng, 3, agents == 3 ? 3 : 4));
@@ -170,22 +166,11 @@ TEST_CASE(
                   aisles.aisle_of(goals[i]) == aisles.aisle_of(goals[j]);
     shared_aisle += shared ? 1 : 0;
     INFO("instance " << k << ": " << agents << " robots, optimum " << optimum);
-    for (const bool target : {false, true})
-      for (const auto heuristic : {m2m::HighLevelHeuristic::kNone, m2m::HighLevelHeuristic::kWdg})
-        for (const double weight : {1.0, 1.5}) {
-          INFO("target " << target << ", heuristic " << m2m::high_level_heuristic_name(heuristic)
-                         << ", w " << weight);
-          const m2m::PlanResult r = solve(g, starts, goals, weight, true, target, heuristic);
-          // Plain CBS (target off, w = 1) can run out of its nodes here.
-          if (!m2m::test::check_against_optimum(g, starts, goals, r, weight, optimum)) continue;
-          ++solved;
-          const m2m::PlanResult plain = solve(g, starts, goals, weight, false, target, heuristic);
-          changed += plain.nodes != r.nodes ? 1 : 0;
-        }
+    m2m::test::check_switch<&m2m::EcbsOptions::aisle_reasoning>(g, starts, goals, optimum, tally);
   }
   // Seed 31 gives 749 solved runs of 960, 66 instances with two goals in one aisle, and 30 runs
   // whose search the split changed.
-  CHECK(solved >= 700);       // of the runs (8 per instance)
-  CHECK(shared_aisle >= 60);  // instances with two goals in one aisle
-  CHECK(changed >= 25);       // runs where the split changed the search
+  CHECK(tally.solved >= 700);  // of the runs (8 per instance)
+  CHECK(shared_aisle >= 60);   // instances with two goals in one aisle
+  CHECK(tally.changed >= 25);  // runs where the split changed the search
 }

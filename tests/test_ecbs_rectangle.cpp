@@ -24,12 +24,7 @@ namespace {
 
 using m2m::Cell;
 
-m2m::PlanResult solve(const m2m::Grid& grid, const std::vector<Cell>& starts,
-                      const std::vector<Cell>& goals, double w, bool rectangle, bool target,
-                      m2m::HighLevelHeuristic heuristic = m2m::HighLevelHeuristic::kNone) {
-  return m2m::test::solve_ecbs_tiny(grid, starts, goals, w, &m2m::EcbsOptions::rectangle_reasoning,
-                                    rectangle, target, heuristic);
-}
+constexpr m2m::test::EcbsSwitch<&m2m::EcbsOptions::rectangle_reasoning> solve;
 
 m2m::Path path_of(const m2m::Grid& g, const std::vector<std::pair<int, int>>& cells) {
   m2m::Path p;
@@ -150,7 +145,8 @@ TEST_CASE("ECBS rectangle reasoning: one split resolves the crossing", "[ecbs][r
 TEST_CASE("ECBS rectangle reasoning on random crossings: optimal with w = 1, within w of the bound",
           "[ecbs][rectangle]") {
   m2m::Rng rng(37);
-  int solved = 0, changed = 0, fewer = 0, instances = 0;
+  m2m::test::SwitchTally tally;
+  int instances = 0;
   for (int k = 0; k < 400; ++k) {
     const int agents = k % 3 == 0 ? 3 : 2;
     const int h = static_cast<int>(m2m::uniform_int(rng, 3, agents == 3 ? 4 : 7));
@@ -165,25 +161,15 @@ TEST_CASE("ECBS rectangle reasoning on random crossings: optimal with w = 1, wit
     if (optimum < 0) continue;
     ++instances;
     INFO("instance " << k << ": " << agents << " robots, optimum " << optimum);
-    for (const bool target : {false, true})
-      for (const auto heuristic : {m2m::HighLevelHeuristic::kNone, m2m::HighLevelHeuristic::kWdg})
-        for (const double weight : {1.0, 1.5}) {
-          INFO("target " << target << ", heuristic " << m2m::high_level_heuristic_name(heuristic)
-                         << ", w " << weight);
-          const m2m::PlanResult r = solve(g, starts, goals, weight, true, target, heuristic);
-          const m2m::PlanResult plain = solve(g, starts, goals, weight, false, target, heuristic);
-          if (!m2m::test::check_against_optimum(g, starts, goals, r, weight, optimum)) continue;
-          ++solved;
-          changed += plain.nodes != r.nodes ? 1 : 0;
-          fewer += plain.nodes > r.nodes ? 1 : 0;
-        }
+    m2m::test::check_switch<&m2m::EcbsOptions::rectangle_reasoning>(g, starts, goals, optimum,
+                                                                    tally);
   }
   // Seed 37: 273 instances, 2,184 solved runs of 2,184, 106 whose search the split changed, 94 of
   // them to fewer nodes (a longer run of 4,039 instances: 1,470 changed, 1,372 fewer).
   CHECK(instances == 273);
-  CHECK(solved == 2184);
-  CHECK(changed == 106);
-  CHECK(fewer == 94);
+  CHECK(tally.solved == 2184);
+  CHECK(tally.changed == 106);
+  CHECK(tally.fewer == 94);
 }
 
 TEST_CASE("ECBS rectangle reasoning on random tiny instances: optimal with w = 1",
