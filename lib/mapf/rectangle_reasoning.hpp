@@ -11,8 +11,8 @@
 // [j0, j1] around the conflict cell v (0, 0) at time t, let tau(i, j) = t + i + j, and let D_k be
 // robot k's distance from its start (where every plan has it at time 0). Robot P crosses R
 // upwards, robot Q rightwards:
-//   P not at (i, j1) at tau(i, j1) for i0 <= i <= i1  |  Q not at (i1, j) at tau(i1, j), j0 <= j <=
-//   j1.
+//   P not at (i, j1) at tau(i, j1) for i0 <= i <= i1  |
+//   Q not at (i1, j) at tau(i1, j) for j0 <= j <= j1.
 // Why no solution is lost, when
 //   (a) D_P(c) = D_Q(c) = tau(c) at every passable cell c of R;
 //   (b) P's shortest paths enter R only through its bottom row j0 (no passable neighbour o
